@@ -21,12 +21,8 @@ import attrs
 from rotorlab._fields import option_fields, unknown_options
 from rotorlab._threads import with_limited_blas
 from rotorlab.errors import InputError
-from rotorlab.models.base import (
-    AeroelasticModel,
-    CoupledFlapLagTorsion,
-    FlapLag,
-    GalerkinBladeModel,
-)
+from rotorlab.models.base import AeroelasticModel
+from rotorlab.models.galerkin import CoupledFlapLagTorsion, FlapLag, GalerkinBladeModel
 from rotorlab.models.operating import OperatingPoint
 from rotorlab.models.stability import (
     ModalExponent,
@@ -34,7 +30,7 @@ from rotorlab.models.stability import (
     floquet_stability,
     label_exponents,
 )
-from rotorlab.registry import get_registry
+from rotorlab.registry import carry_part, get_registry
 
 __all__ = [
     "AeroelasticModel",
@@ -92,8 +88,6 @@ def get_model(
     UnknownOptionError
         An option the model does not declare.
     """
-    from rotorlab.registry import carry_part
-
     reg = get_registry("rotorlab.models")
     if isinstance(spec, AeroelasticModel):
         if options or case is not None or trim is not None:
