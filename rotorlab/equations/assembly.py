@@ -34,80 +34,19 @@ from typing import Any
 
 import numpy as np
 
+from rotorlab._gauss import gauss_legendre
+from rotorlab.aero.base import FLOW_VARIABLES, LOAD_NAMES, SectionFlow
+from rotorlab.blade.base import _cache_of
 from rotorlab.equations import _generated as gen
+from rotorlab.equations.galerkin import SpanRule, cumulative_matrix, galerkin_tensors
 from rotorlab.errors import InputError
 
+# SpanRule, cumulative_matrix and galerkin_tensors live in rotorlab.equations.galerkin (the
+# structural quadrature and tensors); re-exported here, where they were first defined
 __all__ = ["Assembly", "SpanRule", "cumulative_matrix", "galerkin_tensors"]
 
 FAMILY_OF = {"w": "flap", "v": "lag", "p": "torsion"}
 SIGN = {"w": 1.0, "v": -1.0, "p": 1.0}
-
-
-class SpanRule:
-    """Composite Gauss-Legendre rule over the span [0, 1] that keeps its segments, with the
-    spectral cumulative-integration matrix the non-local axial field needs.
-
-    Parameters
-    ----------
-    points
-        Total nodes, distributed over the segments in proportion to their length (at least
-        16 per segment), as :class:`rotorlab.blade.modes.Quadrature` does.
-    breakpoints
-        Increasing stations including 0 and 1 (the blade's property kinks).
-    """
-
-    def __init__(self, points: int, breakpoints: Any) -> None:
-        from rotorlab._gauss import gauss_legendre
-
-        bp = np.asarray(breakpoints, dtype=float)
-        nodes, weights, self.segments = [], [], []
-        start = 0
-        for a, b in zip(bp[:-1], bp[1:], strict=True):
-            if b <= a:
-                continue
-            k = max(16, int(math.ceil(points * (b - a))))
-            t, w = gauss_legendre(k)
-            nodes.append(0.5 * (a + b) + 0.5 * (b - a) * t)
-            weights.append(0.5 * (b - a) * w)
-            self.segments.append((start, k, float(a), float(b)))
-            start += k
-        self.nodes = np.concatenate(nodes)
-        self.weights = np.concatenate(weights)
-
-    def cumulative(self) -> np.ndarray:
-        """C with ``(C f)_n = int_0^{x_n} f dx`` for ``f`` sampled on the nodes.
-
-        On each segment the integrand is replaced by its Legendre interpolant on the
-        segment's Gauss nodes (exact for polynomials of degree < nodes per segment) and
-        integrated exactly; earlier segments contribute their full Gauss sums.
-        """
-        from rotorlab._gauss import gauss_legendre
-
-        n = self.nodes.size
-        C = np.zeros((n, n))
-        done = np.zeros(n)
-        for start, k, a, b in self.segments:
-            t, wt = gauss_legendre(k)
-            V = np.polynomial.legendre.legvander(t, k - 1)  # V[j, p] = P_p(t_j)
-            Vint = np.empty((k, k))
-            for p in range(k):
-                c = np.zeros(p + 1)
-                c[p] = 1.0
-                Vint[:, p] = np.polynomial.legendre.legval(
-                    t, np.polynomial.legendre.legint(c, lbnd=-1.0)
-                )
-            # Legendre coefficients of the interpolant: diag((2p+1)/2) V^T diag(w) f
-            proj = ((2 * np.arange(k) + 1) / 2.0)[:, None] * (V.T * wt[None, :])
-            sl = slice(start, start + k)
-            C[sl, sl] = 0.5 * (b - a) * (Vint @ proj)
-            C[sl, :] += done[None, :]
-            done[sl] = self.weights[sl]
-        return C
-
-
-def cumulative_matrix(points: int = 96, breakpoints: Any = (0.0, 1.0)) -> np.ndarray:
-    """The cumulative-integration matrix of :class:`SpanRule` (convenience)."""
-    return SpanRule(points, breakpoints).cumulative()
 
 
 class Assembly:
@@ -284,8 +223,6 @@ class Assembly:
         """The structural tensors, shared by every Assembly of the same blade, modes,
         coupling, spin and quadrature (they depend on nothing else: a sweep over the flight
         condition builds them once)."""
-        from rotorlab.blade.base import _cache_of
-
         key = self.structure_key("equations.structure")
         cache = _cache_of(self.blade)
         if key not in cache:
@@ -361,8 +298,6 @@ class Assembly:
     def aero_quadrature(self, psi: np.ndarray):
         """Span nodes and weights per azimuth, split where the rigid blade's flow reverses
         (U_T = e1 + x0 cos beta_p + mu sin psi = 0) and at the tip-loss station."""
-        from rotorlab._gauss import gauss_legendre
-
         psi = np.atleast_1d(np.asarray(psi, dtype=float))
         ell, e1, cb = self.length, self.e1, math.cos(self.beta_p)
         x_rf = np.clip((-self.mu * np.sin(psi) - e1) / (cb * ell), 0.0, 1.0)
@@ -506,8 +441,6 @@ class Assembly:
     def section_flow(self, S: dict[str, Any], J: dict[str, np.ndarray]) -> Any:
         """The :class:`~rotorlab.aero.SectionFlow` at the aerodynamic nodes of the set-up
         ``S`` for the jets ``J`` (the generated kinematics, pitch plus elastic twist)."""
-        from rotorlab.aero.base import SectionFlow
-
         U_T, U_P, U_R = gen.aero_kinematics(J, S["params"], self.mu, S["spsi"], S["cpsi"], S["lam"])
         return SectionFlow(
             x=S["radial"],
@@ -555,8 +488,6 @@ class Assembly:
         generated symbolic derivatives, the jets by the mode shapes.  The loads depend on q
         and q' only; the q'' columns are zero.
         """
-        from rotorlab.aero.base import FLOW_VARIABLES, LOAD_NAMES
-
         S, J, loads, D = self._flow_derivatives(psi, z)
         shape = D.shape[2:]
         L0 = {
@@ -631,8 +562,6 @@ class Assembly:
             :meth:`aero_setup` of ``psi``, the jet values (:meth:`jets_at`), the loads
             ``{p_y, p_z, q_x}`` (m, x) and their derivatives (5, m, x), and (m, x).
         """
-        from rotorlab.aero.base import LOAD_NAMES
-
         S, J, loads, D = self._flow_derivatives(psi, z)
         shape = D.shape[2:]
         L0 = {
@@ -693,135 +622,6 @@ class Assembly:
     @cached_property
     def zero_state(self) -> np.ndarray:
         return np.zeros(3 * self.n)
-
-
-def galerkin_tensors(
-    tables: Any,
-    coef: np.ndarray,
-    W: np.ndarray,
-    C: np.ndarray,
-    B: dict[str, np.ndarray],
-    Tm: dict[str, np.ndarray],
-    n: int,
-    triple: Any = None,
-) -> tuple[list[tuple], np.ndarray, np.ndarray, np.ndarray]:
-    """The Galerkin tensors of a weak-form table set: G = sum_r a_r (F_r + K_r z + Q_r(z, z)).
-
-    Parameters
-    ----------
-    tables : module
-        Generated tables (:mod:`rotorlab.equations._generated` or ``_generated_hub``):
-        ``LOCAL``, ``G2``, ``G2_T``, ``G2_TT``, ``G3``, ``G3_T``, ``EU2``, ``EU3``, ``DG2``,
-        ``DG3``.
-    coef : numpy.ndarray
-        The spatial coefficients on the span nodes, (N_COEFFICIENTS, nx).
-    W, C : numpy.ndarray
-        Quadrature weights (int ... dx0) and the cumulative-integration matrix
-        (int_0^x0 ... dx0) on the nodes.
-    B : dict
-        Jet name -> (nx, n3) matrix, jet value = B @ z.
-    Tm : dict
-        Test jet name -> (nx, n) test-function matrix.
-    n : int
-        Number of equations (rows).
-    triple : callable, optional
-        ``sum_x a[x, i] b[x, j] c[x, k]`` (default a dense BLAS product; the hub-coupled
-        tables, whose jets and tests are mostly zero columns, pass a sparse one).
-
-    Returns
-    -------
-    keys, F, K, Q
-        The time monomials (exponents over ``tables.TIME``) and the stacked vectors
-        (r, n), matrices (r, n, n3) and symmetric 3-tensors (r, n, n3, n3).
-    """
-    tail = W[None, :] - C  # int_x0^l ... dx0
-    _triple_ = _triple if triple is None else triple
-    F: dict[tuple, np.ndarray] = {}
-    K: dict[tuple, np.ndarray] = {}
-    Q: dict[tuple, np.ndarray] = {}
-
-    def add(store, key, value):
-        if key in store:
-            store[key] = store[key] + value
-        else:
-            store[key] = value
-
-    def tsum(a, b):
-        return tuple(i + j for i, j in zip(a, b, strict=True))
-
-    # non-local fields as linear + quadratic maps of z on the nodes:
-    # U(x) = int_0^x g = C @ g; g = sum a_r (lin_r z + z quad_r z)
-    nonlocal_def = {
-        "U2_0": tables.G2,
-        "U2_1": tables.G2_T,
-        "U2_2": tables.G2_TT,
-        "U3_0": tables.G3,
-        "U3_1": tables.G3_T,
-    }
-    for te, terms in tables.LOCAL.items():
-        Wt = W[:, None] * Tm[te]  # (nx, n)
-        for tm, jets, ci in terms:
-            c = coef[ci]
-            nl = [j for j in jets if j.startswith("U")]
-            if nl:
-                if len(jets) != 1:
-                    raise AssertionError(f"non-local jet with another jet in {te}")
-                omega = C.T @ (c[:, None] * Wt)  # (nx, n): sum_x W c T C[x, xi]
-                for tm2, jets2, ci2 in nonlocal_def[nl[0]]:
-                    c2 = coef[ci2]
-                    key = tsum(tm, tm2)
-                    if len(jets2) == 1:
-                        add(K, key, omega.T @ (c2[:, None] * B[jets2[0]]))
-                    elif len(jets2) == 2:
-                        add(
-                            Q,
-                            key,
-                            _triple_(omega * c2[:, None], B[jets2[0]], B[jets2[1]]),
-                        )
-                    else:  # pragma: no cover
-                        raise AssertionError("constant term in a non-local field")
-                continue
-            cw = c[:, None] * Wt
-            if len(jets) == 0:
-                add(F, tm, cw.sum(axis=0))
-            elif len(jets) == 1:
-                add(K, tm, cw.T @ B[jets[0]])
-            else:
-                add(Q, tm, _triple_(cw, B[jets[0]], B[jets[1]]))
-    # variation of the non-local fields: int N(x) dg/d(te) T_te dx0, N = tail @ E_U
-    for EU, DG in ((tables.EU2, tables.DG2), (tables.EU3, tables.DG3)):
-        for te, dterms in DG.items():
-            Wt = W[:, None] * Tm[te]
-            for tm2, jets2, ci2 in dterms:
-                c2 = coef[ci2]
-                for tm1, jets1, ci1 in EU:
-                    c1 = coef[ci1]
-                    key = tsum(tm1, tm2)
-                    base = Wt * c2[:, None]  # (nx, n)
-                    if not jets1 and not jets2:
-                        add(F, key, base.T @ (tail @ c1))
-                    elif jets1 and not jets2:
-                        add(K, key, (tail.T @ base).T @ (c1[:, None] * B[jets1[0]]))
-                    elif jets2 and not jets1:
-                        add(K, key, (base * (tail @ c1)[:, None]).T @ B[jets2[0]])
-                    else:
-                        inner = tail @ (c1[:, None] * B[jets1[0]])  # (nx, 3n)
-                        add(Q, key, _triple_(base, inner, B[jets2[0]]))
-    keys = sorted(set(F) | set(K) | set(Q))
-    n3 = next(iter(B.values())).shape[-1]
-    Fa = np.array([F.get(k, np.zeros(n)) for k in keys])
-    Ka = np.array([K.get(k, np.zeros((n, n3))) for k in keys])
-    Qa = np.array([Q.get(k, np.zeros((n, n3, n3))) for k in keys])
-    # symmetrise the quadratic forms in (j, k)
-    return keys, Fa, Ka, 0.5 * (Qa + Qa.transpose(0, 1, 3, 2))
-
-
-def _triple(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
-    """sum_x a[x, i] b[x, j] c[x, k] -> (i, j, k), as one BLAS product."""
-    nx, ni = a.shape
-    nj, nk = b.shape[1], c.shape[1]
-    ab = (a[:, :, None] * b[:, None, :]).reshape(nx, ni * nj)
-    return (ab.T @ c).reshape(ni, nj, nk)
 
 
 #: The aerodynamic set-ups kept (least recently used dropped first), keyed by assembly and

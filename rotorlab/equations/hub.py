@@ -37,7 +37,7 @@ import attrs
 import numpy as np
 
 from rotorlab.equations import _generated_hub as gh
-from rotorlab.equations.assembly import _triple, galerkin_tensors
+from rotorlab.equations.galerkin import _triple, galerkin_tensors
 
 __all__ = ["HUB_COORDINATES", "HubCoupling", "HubAssembly"]
 
