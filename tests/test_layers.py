@@ -25,7 +25,13 @@ def test_the_documented_layers_are_the_contract():
     """docs/architecture.md lists the same layers, top to bottom, as the contract checks."""
     tomllib = pytest.importorskip("tomllib")
     config = tomllib.loads(PYPROJECT.read_text(encoding="utf-8"))["tool"]["importlinter"]
-    (layers,) = (c["layers"] for c in config["contracts"] if c["type"] == "layers")
+    # the package's layers (the one layers contract without containers; the other is
+    # rotorlab.cases' own modules)
+    (layers,) = (
+        c["layers"]
+        for c in config["contracts"]
+        if c["type"] == "layers" and not c.get("containers")
+    )
     page = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
     block = page.split("## Layers", 1)[1].split("```", 2)[1]
     documented = [

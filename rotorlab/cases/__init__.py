@@ -25,9 +25,12 @@ message starts with the key path (``flight.mu``), says what was found and what i
 unknown keys get the close matches ("did you mean 'lock_number'?").  ``docs/workbench.md``
 lists every key.
 
-The package: ``_values`` (kinds of value, quantities), ``_schema`` (sections from fields),
-``_reading`` (text -> objects), ``_writing`` (objects -> text), ``_sweeps`` (flat names,
-changes, ``[sweep]``), ``_casefile`` (:class:`CaseFile`), ``_named`` (shipped cases).
+The package, bottom to top (a module imports only those before it; ``tests/test_layers.py``
+holds it): ``_values`` (kinds of value, quantities), ``_schema`` (sections from fields),
+``_named`` (the shipped files), ``_sweeps`` (flat names, ``[sweep]``), ``_reading`` (data ->
+objects), ``_writing`` (objects -> data -> text), ``_changes`` (changed data, the
+carry-options rule), ``_casefile`` (:class:`CaseFile` and the doors: :func:`load`,
+:func:`loads`, :func:`parse`, :func:`get_case`).
 
 >>> from rotorlab import cases
 >>> cf = cases.load("soft-inplane")
@@ -39,16 +42,9 @@ True
 
 from __future__ import annotations
 
-from rotorlab.cases._casefile import CaseFile
-from rotorlab.cases._named import (
-    available,
-    available_cases,
-    get_case,
-    is_case_file,
-    named_text,
-    paper_blade,
-)
-from rotorlab.cases._reading import load, loads, parse
+from rotorlab.cases._casefile import CaseFile, get_case, load, loads, paper_blade, parse
+from rotorlab.cases._changes import with_values
+from rotorlab.cases._named import available, available_cases, is_case_file, named_text
 from rotorlab.cases._schema import SECTIONS
 from rotorlab.cases._sweeps import (
     FREQUENCY_PARAMETERS,
@@ -57,7 +53,6 @@ from rotorlab.cases._sweeps import (
     SweepSpec,
     flat_path,
     sweep_parameter_names,
-    with_values,
 )
 from rotorlab.cases._values import FORMAT, CaseFileError
 from rotorlab.cases._writing import case_to_dict, dumps, settings_to_dict

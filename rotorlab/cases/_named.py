@@ -1,5 +1,6 @@
-"""The shipped cases (``rotorlab/cases/*.toml``: the only definition of the paper's cases)
-and the doors from a name to objects."""
+"""The shipped case files (``rotorlab/cases/*.toml``: the only definition of the paper's
+cases): their names and their text.  The doors from a name to objects (:func:`get_case`,
+:func:`~rotorlab.cases.load`) are in :mod:`rotorlab.cases._casefile`."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ from typing import Any
 
 from rotorlab.cases._values import CaseFileError
 
-__all__ = ["available", "available_cases", "get_case", "is_case_file", "named_text", "paper_blade"]
+__all__ = ["available", "available_cases", "is_case_file", "named_text"]
 
 
 def _shipped() -> Any:
@@ -58,29 +59,3 @@ def is_case_file(spec: Any) -> bool:
     return spec.lower().endswith(".toml") or (
         ("/" in spec or os.sep in spec) and Path(spec).is_file()
     )
-
-
-def get_case(name: Any, **overrides: Any) -> Any:
-    """The :class:`~rotorlab.parameters.RotorCase` of a shipped case by name
-    (``"soft-inplane"``, ``"stiff-inplane"``) or of a case file by path, with flat
-    parameters overridden (:meth:`~rotorlab.parameters.RotorCase.with_overrides`).
-
-    The shipped case files are the only definition of the paper's cases (section 4.1 of
-    the seed paper; ``rotorlab case show NAME`` prints one).  The same blade instance is
-    returned for the same blade values, so its cache of rotating modes is shared.
-
-    Raises
-    ------
-    CaseFileError
-        An unknown name (with the close matches) or an invalid file.
-    """
-    from rotorlab.cases._reading import load
-
-    case = load(name).case
-    return case.with_overrides(**overrides) if overrides else case
-
-
-def paper_blade(name: str) -> Any:
-    """The paper's uniform blade of the shipped case ``name`` (stiffnesses from the target
-    frequencies of section 4.1 with Galerkin over 5 non-rotating modes)."""
-    return get_case(name).blade

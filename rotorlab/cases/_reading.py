@@ -1,4 +1,5 @@
-"""Reading a case file: TOML text or data -> validated objects (:class:`CaseFile`).
+"""Reading a case file: TOML data -> validated objects (the fields of a
+:class:`~rotorlab.cases.CaseFile`, which :mod:`rotorlab.cases._casefile` makes of them).
 
 Every problem is a :class:`~rotorlab.cases.CaseFileError` whose message starts with the key
 path (``flight.mu``), says what was found and what is expected; unknown keys get the close
@@ -18,7 +19,7 @@ from typing import Any
 
 import attrs
 
-from rotorlab.cases._casefile import CaseFile
+from rotorlab.cases._named import available, named_text
 from rotorlab.cases._schema import (
     BLADE_FORMS,
     FIXED_SECTIONS,
@@ -28,6 +29,7 @@ from rotorlab.cases._schema import (
     SECTIONS,
     TOP_KEYS,
     TRIM_NUMERICS,
+    _scales,
     blade_keys,
     keys_of_class,
     model_keys,
@@ -48,134 +50,24 @@ from rotorlab.cases._values import (
     _value,
 )
 from rotorlab.errors import InputError, PluginError
+from rotorlab.parameters import FlightCondition, ModalDamping, RotorCase, RotorParameters
+from rotorlab.periodic import DEFAULT_SOLVER
+from rotorlab.registry import get_registry
 
-__all__ = ["load", "loads", "parse"]
+__all__ = ["read", "read_named", "toml_data"]
 
 #: Errors a constructor raises for a bad value of the file (named by its key path).
 _BUILD_ERRORS = (InputError, PluginError, TypeError, ValueError, ArithmeticError)
 
 
 # --------------------------------------------------------------------------------------
-# files and names
+# the whole file
 # --------------------------------------------------------------------------------------
-def load(spec: Any) -> CaseFile:
-    """Load a case file by path, or a shipped case by name (``"soft-inplane"``).
-
-    Raises
-    ------
-    CaseFileError
-        A missing or unreadable file, a TOML syntax error (with its line), or any invalid
-        key or value (with the key path and the expected form).
-    """
-    from rotorlab.cases._named import available, is_case_file
-
-    if isinstance(spec, CaseFile):
-        return spec
-    if is_case_file(spec):
-        path = Path(spec)
-        try:
-            st = path.stat()
-        except OSError as exc:
-            raise CaseFileError(
-                f"case file {str(path)!r}: cannot read it ({exc.strerror or exc})", key="case"
-            ) from None
-        if not path.is_file():
-            raise CaseFileError(f"case file {str(path)!r} is not a file", key="case")
-        return _load_file(str(path.resolve()), st.st_mtime_ns, st.st_size)
-    if isinstance(spec, str):
-        return load_named(spec)
-    raise CaseFileError(
-        f"a case is a shipped case name ({', '.join(available())}) or a .toml path, got "
-        f"{_show(spec)}",
-        key="case",
-    )
-
-
-@functools.lru_cache(maxsize=32)
-def _load_file(path: str, _mtime: int, _size: int) -> CaseFile:
-    try:
-        raw = Path(path).read_bytes()
-    except OSError as exc:
-        raise CaseFileError(f"case file {path!r}: cannot read it ({exc})", key="case") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise CaseFileError(
-            f"case file {path!r} is not UTF-8 text (byte {exc.start})", key="case"
-        ) from None
-    return loads(text, source=path, base_dir=str(Path(path).parent))
-
-
-@functools.lru_cache(maxsize=8)
-def load_named(name: str) -> CaseFile:
-    """A shipped case (cached: its blade instance, and so its modes, is shared)."""
-    from rotorlab.cases._named import named_text
-
-    return loads(named_text(name), source=name)
-
-
-def loads(text: str, *, source: str = "<string>", base_dir: str | None = None) -> CaseFile:
-    """Parse and validate the text of a case file.
-
-    Parameters
-    ----------
-    text : str
-        TOML.
-    source : str
-        Named in error messages.
-    base_dir : str, optional
-        Folder relative paths (``blade.file``) are taken from (default: the current one).
-    """
-    if not isinstance(text, str):
-        raise CaseFileError(f"a case file is text, got {_show(text)}", key="case")
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise CaseFileError(
-            f"{source}: not valid TOML: {' '.join(str(exc).split())}", key="case"
-        ) from None
-    cf = parse(data, source=source, base_dir=base_dir)
-    return attrs.evolve(cf, text=text)
-
-
-def _resolve_base(data: dict, source: str) -> dict:
-    from rotorlab.cases._named import available
-
-    base = data.get("base")
-    if base is None:
-        return data
-    if not isinstance(base, str):
-        raise _fail("base", f"got {_show(base)}; expected the name of a shipped case", source)
-    if base not in available():
-        close = difflib.get_close_matches(base, available(), n=2)
-        hint = f"; did you mean {' or '.join(map(repr, close))}?" if close else ""
-        raise _fail(
-            "base", f"unknown shipped case {base!r}{hint} Shipped: {', '.join(available())}"
-        )
-    merged = copy.deepcopy(load_named(base).data)
-    for key, value in data.items():
-        if key == "base":
-            continue
-        if isinstance(value, dict) and isinstance(merged.get(key), dict):
-            if (key == "blade" and "kind" in value) or (
-                key == "sweep" and any(k != "kind" for k in value)
-            ):
-                # another kind of blade, another grid: replace the section whole
-                merged[key] = copy.deepcopy(value)
-            else:
-                merged[key].update(copy.deepcopy(value))
-        else:
-            merged[key] = copy.deepcopy(value)
-    merged.setdefault("description", f"based on {base}")
-    return merged
-
-
-# --------------------------------------------------------------------------------------
-# parsing
-# --------------------------------------------------------------------------------------
-def parse(data: Any, *, source: str = "<string>", base_dir: str | None = None) -> CaseFile:
-    """Validate TOML data (a dict, e.g. from :func:`tomllib.loads`) and build the case
-    and its settings.
+def read(data: Any, *, source: str = "<string>", base_dir: str | None = None) -> dict[str, Any]:
+    """Validate TOML data (a dict, e.g. from :func:`tomllib.loads`) and build the case,
+    its settings and its sweep: the fields of the :class:`~rotorlab.cases.CaseFile`
+    (``name``, ``description``, ``case``, ``settings``, ``sweep``, ``data``, ``source``,
+    ``body``, ``inflow_dynamics``) that :func:`rotorlab.cases.parse` makes of them.
 
     Raises
     ------
@@ -213,17 +105,66 @@ def parse(data: Any, *, source: str = "<string>", base_dir: str | None = None) -
     settings, settings_data = _parse_settings(data, source)
     out.update(settings_data)
     sweep, out["sweep"] = parse_sweep(data.get("sweep", {}), out, source)
-    return CaseFile(
-        name=name,
-        description=top.get("description", ""),
-        case=case,
-        settings=settings,
-        sweep=sweep,
-        data=out,
-        source=source,
-        body=rotor_parts.get("body"),
-        inflow_dynamics=rotor_parts.get("inflow_dynamics"),
-    )
+    return {
+        "name": name,
+        "description": top.get("description", ""),
+        "case": case,
+        "settings": settings,
+        "sweep": sweep,
+        "data": out,
+        "source": source,
+        "body": rotor_parts.get("body"),
+        "inflow_dynamics": rotor_parts.get("inflow_dynamics"),
+    }
+
+
+def toml_data(text: Any, source: str) -> dict:
+    """The TOML data of a case file's text."""
+    if not isinstance(text, str):
+        raise CaseFileError(f"a case file is text, got {_show(text)}", key="case")
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise CaseFileError(
+            f"{source}: not valid TOML: {' '.join(str(exc).split())}", key="case"
+        ) from None
+
+
+@functools.lru_cache(maxsize=8)
+def read_named(name: str) -> dict[str, Any]:
+    """:func:`read` of a shipped case (cached: its blade instance, and so its modes, is
+    shared; the base of a file that says ``base = NAME``)."""
+    return read(toml_data(named_text(name), name), source=name)
+
+
+def _resolve_base(data: dict, source: str) -> dict:
+    base = data.get("base")
+    if base is None:
+        return data
+    if not isinstance(base, str):
+        raise _fail("base", f"got {_show(base)}; expected the name of a shipped case", source)
+    if base not in available():
+        close = difflib.get_close_matches(base, available(), n=2)
+        hint = f"; did you mean {' or '.join(map(repr, close))}?" if close else ""
+        raise _fail(
+            "base", f"unknown shipped case {base!r}{hint} Shipped: {', '.join(available())}"
+        )
+    merged = copy.deepcopy(read_named(base)["data"])
+    for key, value in data.items():
+        if key == "base":
+            continue
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            if (key == "blade" and "kind" in value) or (
+                key == "sweep" and any(k != "kind" for k in value)
+            ):
+                # another kind of blade, another grid: replace the section whole
+                merged[key] = copy.deepcopy(value)
+            else:
+                merged[key].update(copy.deepcopy(value))
+        else:
+            merged[key] = copy.deepcopy(value)
+    merged.setdefault("description", f"based on {base}")
+    return merged
 
 
 def _only(section: Any, *keys: str) -> dict:
@@ -280,18 +221,8 @@ def _locate(section: str, exc: Exception, keys: Any) -> str:
     return section
 
 
-def _scales(given: dict, source: str) -> _Scales:
-    vals = {}
-    for key, spec in SCALE_KEYS.items():
-        if key in given:
-            vals[key] = _value(f"blade.{key}", given[key], spec)
-    return _Scales(**vals)
-
-
 def _registered(path: str, group: str, name: Any, source: str) -> Any:
     """The class registered as ``name`` in ``group`` (errors at ``path``)."""
-    from rotorlab.registry import get_registry
-
     reg = get_registry(group)
     if not isinstance(name, str) or name not in reg.names():
         close = difflib.get_close_matches(str(name), reg.names(), n=2)
@@ -310,8 +241,6 @@ def _part(
 ) -> Any:
     """The part ``name`` of ``group`` built from the options table ``given`` (read with the
     kinds of the part's fields; errors at ``path``, an unknown name at ``name_path``)."""
-    from rotorlab.registry import get_registry
-
     cls = _registered(name_path or path, group, name, source)
     if not isinstance(given, dict):
         raise _fail(path, f"got {_show(given)}; expected a table of options", source)
@@ -326,8 +255,6 @@ def _part(
 # the rotor
 # --------------------------------------------------------------------------------------
 def _parse_blade(given: Any, source: str, base_dir: str | None, basis: int) -> tuple[Any, dict]:
-    from rotorlab.registry import get_registry
-
     if given is None:
         raise _fail(
             "blade",
@@ -385,6 +312,8 @@ def _freeze(d: dict) -> tuple:
 def _cached_blade(kind: str, frozen: tuple, frozen_scales: tuple) -> Any:
     """The blade of a case file (cached by its values: blades are immutable, and sharing
     one instance shares its cache of rotating modes)."""
+    # start-up: the blade package (scipy) comes with the first case built, not with
+    # `import rotorlab.cases` (see rotorlab.cases._schema.blade_keys)
     from rotorlab.blade import TabulatedBlade, UniformBlade
     from rotorlab.blade.base import ReferenceScales
 
@@ -399,7 +328,7 @@ def _cached_blade(kind: str, frozen: tuple, frozen_scales: tuple) -> Any:
         return attrs.evolve(blade, reference=ref) if ref is not None else blade
     if kind == "uniform":
         return UniformBlade(reference=ref, **vals)
-    from rotorlab.units import Q_
+    from rotorlab.units import Q_  # start-up: pint (~0.7 s) only for a tabulated blade
 
     kw: dict[str, Any] = {"interpolation": vals["interpolation"], "precone": vals["precone"]}
     if scales.get("radius") is not None:
@@ -424,8 +353,6 @@ def _parse_rotor_part(section: str, given: dict, source: str) -> tuple[Any, dict
     names, built from the section's other keys (that part's option fields)."""
     group, key, _default = PART_SECTIONS[section]
     if key not in given:
-        from rotorlab.registry import get_registry
-
         raise _fail(
             f"{section}.{key}",
             f"missing; expected one of {', '.join(get_registry(group).names())}",
@@ -437,8 +364,6 @@ def _parse_rotor_part(section: str, given: dict, source: str) -> tuple[Any, dict
 
 
 def _build_case(name: str, blade: Any, aero: Any, values: dict, source: str) -> Any:
-    from rotorlab.parameters import FlightCondition, ModalDamping, RotorCase, RotorParameters
-
     built = {}
     for section, cls in (
         ("rotor", RotorParameters),
@@ -461,8 +386,8 @@ def _build_case(name: str, blade: Any, aero: Any, values: dict, source: str) -> 
 def _parse_settings(data: dict, source: str) -> tuple[Any, dict]:
     """The :class:`~rotorlab.analysis.AnalysisSettings` of the ``[trim]``, ``[model]``,
     ``[analysis]`` and ``[solver]`` sections."""
+    # start-up: the analysis and trim packages (scipy) come with the first case built
     from rotorlab.analysis.settings import AnalysisSettings
-    from rotorlab.periodic import DEFAULT_SOLVER
     from rotorlab.trim.settings import TrimSettings
 
     sec = {s: _read(s, data.get(s, {}), FIXED_SECTIONS[s](), source) for s in FIXED_SECTIONS}

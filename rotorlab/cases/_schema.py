@@ -47,8 +47,13 @@ from rotorlab.cases._values import (
     CaseFileError,
     _fail,
     _Key,
+    _Scales,
+    _value,
     key_from_spec,
 )
+from rotorlab.parameters import FlightCondition, ModalDamping, RotorParameters
+from rotorlab.periodic import DEFAULT_SOLVER
+from rotorlab.registry import get_registry
 
 __all__ = ["PART_SECTIONS", "ROTOR_SECTIONS", "SECTIONS", "keys_of_class", "unknown_key"]
 
@@ -102,6 +107,15 @@ SECTIONS = (
 )
 
 
+def _scales(given: dict, source: str) -> _Scales:
+    """The reference scales a ``[blade]`` section gives (:data:`SCALE_KEYS`)."""
+    vals = {}
+    for key, spec in SCALE_KEYS.items():
+        if key in given:
+            vals[key] = _value(f"blade.{key}", given[key], spec)
+    return _Scales(**vals)
+
+
 def _default(field: attrs.Attribute) -> Any:
     d = field.default
     if d is attrs.NOTHING:
@@ -124,22 +138,16 @@ def keys_of_class(cls: type, *, skip: tuple[str, ...] = ()) -> dict[str, _Key]:
 # -- the sections built from the library's own classes ---------------------------------------
 @functools.cache
 def rotor_keys() -> dict[str, _Key]:
-    from rotorlab.parameters import RotorParameters
-
     return keys_of_class(RotorParameters)
 
 
 @functools.cache
 def flight_keys() -> dict[str, _Key]:
-    from rotorlab.parameters import FlightCondition
-
     return keys_of_class(FlightCondition)
 
 
 @functools.cache
 def damping_keys() -> dict[str, _Key]:
-    from rotorlab.parameters import ModalDamping
-
     return keys_of_class(ModalDamping)
 
 
@@ -147,6 +155,9 @@ def damping_keys() -> dict[str, _Key]:
 def blade_keys(kind: str) -> dict[str, _Key]:
     """The keys of a ``[blade]`` of ``kind`` (``frequencies``, ``uniform``, ``tabulated``
     or a registered blade name), ``kind`` first and the reference scales last."""
+    # start-up: rotorlab.cases is what every command imports first (and all that
+    # `rotorlab case show NAME` needs); the physics packages (scipy: ~1 s) come with the
+    # first case built, here and in _reading/_casefile's functions
     from rotorlab.analysis.settings import AnalysisSettings
     from rotorlab.blade import TabulatedBlade, UniformBlade
     from rotorlab.blade.base import TARGET_FREQUENCY
@@ -168,8 +179,6 @@ def blade_keys(kind: str) -> dict[str, _Key]:
             "precone": key_of(fields["precone"]),
         }
     else:
-        from rotorlab.registry import get_registry
-
         keys = keys_of_class(get_registry("rotorlab.blades").get(kind))
     if kind in BLADE_FORMS:
         keys.update(SCALE_KEYS)
@@ -178,8 +187,6 @@ def blade_keys(kind: str) -> dict[str, _Key]:
 
 def part_keys(section: str, name: str) -> dict[str, _Key]:
     """The keys of a part section (``[aerodynamics]``) naming the registered part ``name``."""
-    from rotorlab.registry import get_registry
-
     group, key, _default_name = PART_SECTIONS[section]
     cls = get_registry(group).get(name)
     return {key: _Key("name", _MISSING), **keys_of_class(cls)}
@@ -187,6 +194,7 @@ def part_keys(section: str, name: str) -> dict[str, _Key]:
 
 @functools.cache
 def trim_keys() -> dict[str, _Key]:
+    # start-up: the trim package (scipy) comes with the first case built (see blade_keys)
     from rotorlab.trim.modes import RigidFlapMode
     from rotorlab.trim.settings import TrimSettings
 
@@ -211,7 +219,7 @@ TRIM_NUMERICS = ("n_psi", "span_points", "n_harmonics", "aero_stations")
 
 @functools.cache
 def model_keys() -> dict[str, _Key]:
-    from rotorlab.analysis.settings import AnalysisSettings
+    from rotorlab.analysis.settings import AnalysisSettings  # start-up: see blade_keys
 
     fields = attrs.fields_dict(AnalysisSettings)
     return {
@@ -224,7 +232,7 @@ def model_keys() -> dict[str, _Key]:
 
 @functools.cache
 def analysis_keys() -> dict[str, _Key]:
-    from rotorlab.analysis.settings import MAX_K, AnalysisSettings
+    from rotorlab.analysis.settings import MAX_K, AnalysisSettings  # start-up: see blade_keys
 
     fields = attrs.fields_dict(AnalysisSettings)
     return {
@@ -236,8 +244,7 @@ def analysis_keys() -> dict[str, _Key]:
 
 @functools.cache
 def solver_keys() -> dict[str, _Key]:
-    from rotorlab.analysis.settings import AnalysisSettings
-    from rotorlab.periodic import DEFAULT_SOLVER
+    from rotorlab.analysis.settings import AnalysisSettings  # start-up: see blade_keys
 
     samples = key_of(attrs.fields_dict(AnalysisSettings)["samples"])
     return {

@@ -1,10 +1,9 @@
-"""Flat parameter names, changes to case data, and the ``[sweep]`` section.
+"""Flat parameter names and the ``[sweep]`` section.
 
-A case's data is changed by flat names (``mu``, ``cd0``, ``lag_frequency``, ``semichord``)
-or dotted key paths (``trim.procedure``, ``solver.options.steps``): :func:`with_values`.
-Naming another part by its key (``aerodynamics.model``, ``trim.inflow``, ``model.name``
-...) carries the options by the one rule of :func:`rotorlab.registry.carry_part`, so a
-changed case file gives what the same change made in Python gives.
+A case's parameters have flat names (``mu``, ``cd0``, ``lag_frequency``, ``semichord``:
+:func:`sweep_parameter_names`, :func:`flat_path`); a ``[sweep]`` section is a grid of
+them (:class:`SweepSpec`, :func:`parse_sweep`).  Changing case data by these names is
+:mod:`rotorlab.cases._changes`.
 """
 
 from __future__ import annotations
@@ -25,8 +24,10 @@ from rotorlab.cases._schema import (
     SCALE_KEYS,
     SECTIONS,
     STIFFNESSES,
+    _scales,
     blade_keys,
     keys_of_class,
+    unknown_key,
 )
 from rotorlab.cases._values import (
     _NO_SCALES,
@@ -39,6 +40,8 @@ from rotorlab.cases._values import (
     _show,
     _value,
 )
+from rotorlab.errors import PluginError
+from rotorlab.registry import get_registry
 
 __all__ = [
     "FREQUENCY_PARAMETERS",
@@ -46,8 +49,8 @@ __all__ = [
     "SWEEP_KINDS",
     "SweepSpec",
     "flat_path",
+    "parse_sweep",
     "sweep_parameter_names",
-    "with_values",
 ]
 
 #: What a sweep point computes.
@@ -61,19 +64,6 @@ FREQUENCY_PARAMETERS = {
 }
 #: Largest number of points a ``[sweep]`` section may describe.
 MAX_SWEEP_POINTS = 100_000
-
-#: The keys that name a part, with the part's entry-point group and its options' place:
-#: (section, key) -> (group, options: ``None`` for the section's own other keys, else the
-#: key of the options table).
-PART_KEYS: dict[tuple[str, str], tuple[str, str | None]] = {
-    ("aerodynamics", "model"): ("rotorlab.aerodynamics", None),
-    ("trim", "procedure"): ("rotorlab.trim", "procedure_options"),
-    ("trim", "inflow"): ("rotorlab.inflow", "inflow_options"),
-    ("trim", "solver"): ("rotorlab.periodic_solvers", "solver_options"),
-    ("solver", "name"): ("rotorlab.periodic_solvers", "options"),
-    ("body", "name"): ("rotorlab.bodies", None),
-    ("inflow_dynamics", "name"): ("rotorlab.inflow_dynamics", None),
-}
 
 
 @attrs.frozen(kw_only=True)
@@ -116,9 +106,6 @@ def _section(data: dict, name: str) -> dict:
 
 
 def _aero_class(data: dict) -> Any:
-    from rotorlab.errors import PluginError
-    from rotorlab.registry import get_registry
-
     group, key, default = PART_SECTIONS["aerodynamics"]
     try:
         return get_registry(group).get(_section(data, "aerodynamics").get(key, default))
@@ -190,203 +177,6 @@ def flat_path(data: dict, name: str) -> tuple[str, str]:
 
 
 # --------------------------------------------------------------------------------------
-# changing case data
-# --------------------------------------------------------------------------------------
-def with_values(data: dict, values: dict[str, Any]) -> dict:
-    """A copy of case data with flat parameters or dotted key paths set.
-
-    ``{"mu": 0.3, "lag_frequency": 0.7, "trim.procedure": "moment", "semichord": 0.03,
-    "solver.options.steps": 504}``.  A target frequency of a ``uniform`` blade turns it
-    into a ``frequencies`` blade with its current first rotating frequencies (on the
-    analysis's basis, ``model.basis``) and the new target.  A key that names a part
-    (``aerodynamics.model``, ``trim.procedure``, ``trim.inflow``, ``trim.solver``,
-    ``solver.name``, ``model.name``) replaces the part by the carry-options rule.
-    """
-    out = copy.deepcopy(data)
-    for name, value in values.items():
-        section, key = flat_path(out, name)
-        sec = out.setdefault(section, {})
-        if not isinstance(sec, dict):
-            raise CaseFileError(f"{section}: expected a table, got {_show(sec)}", key=section)
-        if name == "semichord":
-            if isinstance(value, bool) or not isinstance(value, int | float):
-                raise CaseFileError(
-                    f"semichord: got {_show(value)}; expected a number (/ R)", key="semichord"
-                )
-            value = 2.0 * float(value)
-        if name in FREQUENCY_PARAMETERS:
-            _retarget(out, FREQUENCY_PARAMETERS[name], value)
-            continue
-        if section == "blade" and sec.get("kind") == "frequencies" and key not in _TARGET_KEYS:
-            # a sectional value changes the blade, its stiffnesses kept (what
-            # RotorCase.with_overrides does): the blade in its stiffness form first
-            sec = _as_stiffnesses(out)
-        if (section, key) == ("blade", "kind"):
-            _carry_blade(out, value)
-        elif (section, key) in PART_KEYS:
-            _carry_part(out, section, key, value)
-        elif (section, key) == ("model", "name"):
-            _carry_model(out, value)
-        elif "." in key:  # an option inside a table: solver.options.steps
-            table, _, option = key.partition(".")
-            sub = sec.setdefault(table, {})
-            if not isinstance(sub, dict):
-                raise CaseFileError(f"{section}.{table}: expected a table", key=name)
-            sub[option] = _plain(value)
-        else:
-            sec[key] = _plain(value)
-    return out
-
-
-def _part_data(part: Any, options_key: str | None) -> dict[str, Any]:
-    """The options a part sets (those not at its class's default), as case data."""
-    from rotorlab._fields import option_defaults, option_values
-
-    defaults = option_defaults(type(part))
-    # a default is compared as the field holds it (its converter applied: the indicial
-    # function "leishman-beddoes" is held as an IndicialFunction)
-    converters = {f.name: f.converter for f in attrs.fields(type(part)) if f.converter}
-    out = {}
-    for k, v in option_values(part).items():
-        if v is None:
-            continue  # not given: the part's own choice (TOML has no null)
-        if k in defaults:
-            try:
-                default = defaults[k]
-                if k in converters:
-                    default = converters[k](default)
-                if bool(default == v):
-                    continue
-            except Exception:  # noqa: BLE001 - arrays: written
-                pass
-        out[k] = _plain(v)
-    return out
-
-
-def _current_name(sec: dict, section: str, key: str) -> str:
-    """The name of the part a section holds (its default when the key is not given)."""
-    from rotorlab.periodic import DEFAULT_SOLVER
-
-    if key in sec and sec[key] is not None:
-        return sec[key]
-    if section in PART_SECTIONS:
-        return PART_SECTIONS[section][2]
-    default = FIXED_SECTIONS[section]()[key].default
-    return DEFAULT_SOLVER if default is None else default
-
-
-def _carry_part(out: dict, section: str, key: str, spec: Any) -> None:
-    """``section.key = spec`` (a part's name) with the options carried over from the
-    current part (:func:`rotorlab.registry.carry_part`)."""
-    from rotorlab.cases._reading import _part, _registered
-    from rotorlab.registry import carry_part, get_registry
-
-    group, options_key = PART_KEYS[(section, key)]
-    _registered(f"{section}.{key}", group, spec, "<change>")
-    sec = out[section]
-    if key not in sec and options_key is None and not any(sec):
-        out[section] = {key: spec}  # a new optional part section ([body]): nothing to carry
-        return
-    given = sec.get(options_key, {}) if options_key else {k: v for k, v in sec.items() if k != key}
-    path = f"{section}.{options_key}" if options_key else section
-    current = _part(path, group, _current_name(sec, section, key), given, "<change>", path)
-    new = carry_part(get_registry(group), current, spec)
-    written = _part_data(new, options_key)
-    if options_key:
-        sec[key] = spec
-        sec[options_key] = written
-    else:
-        out[section] = {key: spec, **written}
-
-
-def _carry_blade(out: dict, kind: Any) -> None:
-    """``blade.kind = kind``: a registered blade by the carry-options rule (the case's own
-    class keeps the case's blade as it is written); ``tabulated`` starts a table section
-    (its ``file`` is the next change) keeping the reference scales."""
-    from rotorlab.cases._reading import parse
-    from rotorlab.registry import carry_part, get_registry
-
-    old = _section(out, "blade")
-    if kind == "tabulated":
-        out["blade"] = {"kind": kind, **{k: v for k, v in old.items() if k in SCALE_KEYS}}
-        return
-    from rotorlab.cases._reading import _registered
-
-    reg = get_registry("rotorlab.blades")
-    cls = _registered("blade.kind", "rotorlab.blades", kind, "<change>")
-    current = parse({k: v for k, v in out.items() if k != "sweep"}).case.blade
-    if type(current) is cls:
-        return
-    new = carry_part(reg, current, kind)
-    out["blade"] = {"kind": kind, **_part_data(new, None)}
-
-
-def _carry_model(out: dict, name: Any) -> None:
-    """``model.name = name`` with the model's options and mode counts carried over by the
-    rule of :meth:`rotorlab.analysis.AnalysisSettings.with_model`."""
-    from rotorlab.cases._reading import _registered, parse
-
-    _registered("model.name", "rotorlab.models", name, "<change>")
-    settings = parse({k: v for k, v in out.items() if k != "sweep"}).settings
-    new = settings.with_model(name)
-    sec = out.setdefault("model", {})
-    sec["name"] = name
-    sec["options"] = {k: _plain(v) for k, v in new.model_options.items()}
-    if new.modes is None:
-        sec.pop("modes", None)
-    else:
-        sec["modes"] = list(new.modes)
-
-
-#: the keys of a ``frequencies`` blade that are not sectional values
-_TARGET_KEYS = ("kind", "basis", *STIFFNESSES, *SCALE_KEYS)
-
-
-def _as_stiffnesses(out: dict) -> dict:
-    """The ``frequencies`` blade of ``out`` rewritten in the ``uniform`` form (the same
-    blade: its stiffnesses as found), its reference scales kept; returns the section."""
-    from rotorlab.cases._reading import parse
-    from rotorlab.cases._writing import blade_data
-
-    blade = parse({k: v for k, v in out.items() if k != "sweep"}).case.blade
-    old = _section(out, "blade")
-    out["blade"] = {**blade_data(blade), **{k: v for k, v in old.items() if k in SCALE_KEYS}}
-    return out["blade"]
-
-
-def _retarget(out: dict, family: str, target: Any) -> None:
-    """The blade of ``out`` rebuilt by :meth:`~rotorlab.blade.Blade.with_rotating_frequencies`
-    so that its first rotating ``family`` frequency on the analysis's basis
-    (``model.basis``) is ``target``, the other families' stiffness kept: the blade is
-    written with its stiffnesses (a ``uniform`` blade), so it is the blade the Python
-    ``Analysis.case_for`` builds, to the last bit."""
-    from rotorlab.cases._reading import parse
-    from rotorlab.cases._writing import blade_data
-
-    if isinstance(target, bool) or not isinstance(target, int | float):
-        raise CaseFileError(
-            f"{family}_frequency: got {_show(target)}; expected a number (per rev)",
-            key=f"{family}_frequency",
-        )
-    cf = parse({k: v for k, v in out.items() if k != "sweep"})
-    blade = cf.case.blade.with_rotating_frequencies(
-        basis=cf.settings.basis, **{family: float(target)}
-    )
-    old = _section(out, "blade")
-    out["blade"] = {**blade_data(blade), **{k: v for k, v in old.items() if k in SCALE_KEYS}}
-
-
-def _plain(v: Any) -> Any:
-    if isinstance(v, np.generic):
-        return v.item()
-    if isinstance(v, tuple):
-        return [_plain(x) for x in v]
-    if isinstance(v, dict):
-        return {k: _plain(x) for k, x in v.items()}
-    return v
-
-
-# --------------------------------------------------------------------------------------
 # the [sweep] section
 # --------------------------------------------------------------------------------------
 def _sweep_values(path: str, spec: Any, source: str) -> list[Any]:
@@ -402,8 +192,6 @@ def _sweep_values(path: str, spec: Any, source: str) -> list[Any]:
     if isinstance(spec, dict):
         for k in spec:
             if k not in ("start", "stop", "step", "num"):
-                from rotorlab.cases._schema import unknown_key
-
                 raise unknown_key(f"{path}.{_q(k)}", k, ["start", "stop", "step", "num"], source)
         if "start" not in spec or "stop" not in spec or ("step" in spec) == ("num" in spec):
             raise _fail(
@@ -467,8 +255,6 @@ def _key_spec(data: dict, section: str, key: str) -> _Key | None:
 
 def parse_sweep(given: dict, data: dict, source: str) -> tuple[SweepSpec, dict]:
     """The :class:`SweepSpec` of a ``[sweep]`` section of the case ``data``."""
-    from rotorlab.cases._reading import _scales
-
     kind = given.get("kind", "stability")
     if kind not in SWEEP_KINDS:
         close = difflib.get_close_matches(str(kind), SWEEP_KINDS, n=2)

@@ -185,6 +185,7 @@ def _plain_number(path: str, value: Any, spec: _Key) -> float:
 
 
 def _pint_quantity(path: str, text: str, spec: _Key) -> Any:
+    # start-up: pint (~0.7 s to import) only for a value written with a unit
     from rotorlab.units import ureg
 
     t = text.strip()
@@ -216,7 +217,7 @@ def _pint_quantity(path: str, text: str, spec: _Key) -> Any:
 
 
 def _to_si(path: str, q: Any, unit: str, text: str, spec: _Key) -> float:
-    import pint
+    import pint  # start-up: see _pint_quantity (q is a pint quantity already here)
 
     try:
         if unit == "rad/s":
@@ -392,3 +393,14 @@ def _toml_str(s: str) -> str:
             out.append(ch)
     out.append('"')
     return "".join(out)
+
+
+def _plain(v: Any) -> Any:
+    """A value as plain case data (numpy scalars as numbers, tuples as lists)."""
+    if isinstance(v, np.generic):
+        return v.item()
+    if isinstance(v, tuple):
+        return [_plain(x) for x in v]
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    return v

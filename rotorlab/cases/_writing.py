@@ -13,9 +13,10 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from rotorlab._fields import option_fields, option_values
 from rotorlab.cases._schema import TRIM_NUMERICS
-from rotorlab.cases._sweeps import _plain
-from rotorlab.cases._values import FORMAT, CaseFileError, _show, _toml_key, _toml_str
+from rotorlab.cases._values import FORMAT, CaseFileError, _plain, _show, _toml_key, _toml_str
+from rotorlab.registry import get_registry
 
 __all__ = ["case_to_dict", "dumps", "settings_to_dict"]
 
@@ -64,8 +65,6 @@ def dumps(data: dict) -> str:
 
 
 def _registered_name(group: str, part: Any, key: str) -> str:
-    from rotorlab.registry import get_registry
-
     name = get_registry(group).name_of(part)
     if name is None:
         raise CaseFileError(
@@ -78,8 +77,6 @@ def _registered_name(group: str, part: Any, key: str) -> str:
 def _options(part: Any, key: str) -> dict[str, Any]:
     """Every option of ``part`` as plain data (None, "not given", is left out: TOML has no
     null; a value TOML cannot hold is an error)."""
-    from rotorlab._fields import option_fields, option_values
-
     fields = option_fields(part)
     out = {}
     for k, v in option_values(part).items():
@@ -122,6 +119,8 @@ def _writable(v: Any) -> bool:
 def blade_data(blade: Any) -> dict[str, Any]:
     """The ``[blade]`` section of a blade built in Python (its registered name and every
     option; a uniform blade with its stiffnesses)."""
+    # start-up: the blade package (scipy) is not imported with rotorlab.cases (see
+    # rotorlab.cases._schema.blade_keys); a blade to write has imported it already
     from rotorlab.blade import TabulatedBlade
 
     if isinstance(blade, TabulatedBlade):
