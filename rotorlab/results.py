@@ -23,16 +23,23 @@ holds
 from __future__ import annotations
 
 import json
+import os
 import platform
 import subprocess
 import sys
+from collections import Counter
+from importlib.metadata import PackageNotFoundError, entry_points, version
 from pathlib import Path
 from typing import Any
 
 import attrs
+import numpy as np
 
-from rotorlab._folder import ROWS, SIDE_FILES, write_atomic
-from rotorlab.errors import InputError
+import rotorlab
+from rotorlab._folder import ROWS, SIDE_FILES, os_failure, read_points, write_atomic
+from rotorlab.cases import dumps, loads, settings_to_dict
+from rotorlab.errors import InputError, SweepDataError
+from rotorlab.registry import registries
 
 __all__ = ["COLUMNS", "SIDE_FILES", "Results", "assemble", "load", "provenance", "save"]
 
@@ -50,6 +57,13 @@ COLUMNS: dict[str, dict[str, str]] = {
     kind: {col: meaning for col, (_, meaning) in cols.items()} for kind, cols in _TYPES.items()
 }
 _ERROR = {"error": "ErrorName: message of a failed point (empty, read as NaN, when it succeeded)"}
+
+
+def _pandas() -> Any:
+    """The pandas module, imported on first use."""
+    import pandas  # start-up: pandas (~0.35 s) only where a table is built or read
+
+    return pandas
 
 
 @attrs.frozen(kw_only=True, eq=False)
@@ -113,7 +127,7 @@ class Results:
 
     def plot(self, kind: str | None = None, **kwargs: Any) -> Any:
         """The figure of this table (see :func:`rotorlab.plotting.tables.plot_results`)."""
-        from rotorlab.plotting.tables import plot_results
+        from rotorlab.plotting.tables import plot_results  # start-up: matplotlib
 
         return plot_results(self, kind=kind, **kwargs)
 
@@ -123,8 +137,7 @@ def assemble(records: list[dict[str, Any]], kind: str, parameters: list[str]) ->
     parameter values in front; a failed point is one row with its ``error`` (NaN on the
     rows of the points that succeeded).  A stability table also flags each row whose
     real part is positive (``unstable``)."""
-    import pandas as pd
-
+    pd = _pandas()
     cols = [*parameters, *COLUMNS[kind], "error"]
     rows = []
     for rec in records:
@@ -145,9 +158,7 @@ def _types(table: Any, kind: str) -> Any:
     """The table's columns in their types: integers as ``Int64``, ``unstable`` and
     ``converged`` as ``boolean`` (both nullable: a failed point's row has none), text as
     ``object`` with "" on a failed row, ``error`` as ``object``, NaN when there is none."""
-    import numpy as np
-    import pandas as pd
-
+    pd = _pandas()
     err = table["error"].astype(object)
     table["error"] = err.where(err.notna() & (err.astype(str) != ""), np.nan)
     for col, (typ, _) in _TYPES[kind].items():
@@ -164,11 +175,11 @@ def _types(table: Any, kind: str) -> Any:
 
 def crossings(table: Any, kind: str, parameters: list[str]) -> Any:
     """See :attr:`Results.crossings` (the same for a bare table)."""
-    import pandas as pd
-
+    pd = _pandas()
     cols = ["mode", "k", *parameters[1:], "low", "high", "direction", "estimate"]
     if kind != "stability" or not parameters:
         return pd.DataFrame(columns=cols)
+    # start-up: rotorlab.analysis (scipy, ~0.7 s) only where crossings are found
     from rotorlab.analysis.boundary import sign_changes
 
     x = parameters[0]
@@ -190,8 +201,8 @@ def crossings(table: Any, kind: str, parameters: list[str]) -> Any:
 
 def _refine(res: Results, xtol: float) -> Any:
     """:meth:`Results.refine_crossings`."""
+    # start-up: rotorlab.analysis (scipy, ~0.7 s) only where crossings are refined
     from rotorlab.analysis.boundary import stability_boundary
-    from rotorlab.cases import loads
 
     frame = res.crossings.copy()
     if frame.empty:
@@ -254,10 +265,6 @@ def _git_revision() -> dict[str, Any] | None:
 
 def _plugins() -> dict[str, dict[str, str]]:
     """Every registered part: group -> name -> "object (distribution version)"."""
-    from importlib.metadata import entry_points
-
-    from rotorlab.registry import registries
-
     out: dict[str, dict[str, str]] = {}
     for group in registries():
         for ep in entry_points(group=group):
@@ -268,8 +275,6 @@ def _plugins() -> dict[str, dict[str, str]]:
 
 
 def _versions() -> dict[str, str]:
-    from importlib.metadata import PackageNotFoundError, version
-
     out = {"python": platform.python_version()}
     for pkg in ("numpy", "scipy", "pint", "pandas", "matplotlib", "attrs", "tqdm", "distributed"):
         try:
@@ -292,9 +297,6 @@ def provenance(
     ``platform``, ``command`` and ``runs`` (each run or resume of the sweep: start,
     finish, wall time, points computed and skipped, executor).
     """
-    import rotorlab
-    from rotorlab.cases import dumps, settings_to_dict
-
     s = settings_to_dict(cf.settings)
     return {
         "rotorlab": rotorlab.__version__,
@@ -320,8 +322,6 @@ def provenance(
 
 def _folder(directory: Any) -> Path:
     """``directory`` as a Path (a path string or os.PathLike, not empty)."""
-    import os
-
     if not isinstance(directory, str | os.PathLike) or not str(directory).strip():
         raise InputError(
             f"directory must be the path of a results folder (a str or Path), got {directory!r}",
@@ -338,8 +338,6 @@ def save(res: Results, directory: str | Path) -> tuple[Path, Path]:
     (Path, Path)
         The CSV and the JSON.
     """
-    from rotorlab._folder import os_failure
-
     d = _folder(directory)
     try:
         d.mkdir(parents=True, exist_ok=True)
@@ -393,10 +391,7 @@ def load(directory: str | Path) -> Results:
         When a file is not what rotorlab wrote: the message names the file and what is
         wrong, and says what ``--resume`` does about it.
     """
-    import pandas as pd
-
-    from rotorlab._folder import read_points
-
+    pd = _pandas()
     d = _folder(directory)
     csv_path, json_path = d / SIDE_FILES[0], d / SIDE_FILES[1]
     if not d.is_dir():
@@ -447,8 +442,6 @@ def load(directory: str | Path) -> Results:
 
 
 def _bad(path: Path, problem: str, action: str) -> Any:
-    from rotorlab.errors import SweepDataError
-
     return SweepDataError(
         f"{str(path)!r} {problem}: {action}", path=str(path), problem=problem, parameter="directory"
     )
@@ -478,8 +471,7 @@ def _read_sidecar(path: Path, resume: str) -> dict[str, Any]:
 
 def _shown(v: Any) -> str:
     """A cell as the message shows it: its text, or "an empty cell"."""
-    import pandas as pd
-
+    pd = _pandas()
     if v is None or (not isinstance(v, str) and pd.isna(v)):
         return "an empty cell"
     return repr(v.item() if hasattr(v, "item") else v)
@@ -489,7 +481,7 @@ def _check_cells(table: Any, kind: str, parameters: list[str], path: Path, resum
     """Every cell of the table of its column's type: the swept parameters finite numbers;
     on the rows of points that succeeded (no ``error``) every column of the kind of its
     type (numbers finite); on a failed point's row an error message."""
-    import pandas as pd
+    pd = _pandas()
 
     def where(i: int) -> str:
         return f"row {int(i) + 2}"  # the header is line 1
@@ -548,8 +540,6 @@ def _check_against_points(
     """The table holds exactly the rows of the point files, value for value (a table left
     from an earlier run, or edited, is stale).  Stability mode labels are not compared:
     the table carries labels tracked along the first parameter, the point files their own."""
-    from collections import Counter
-
     cols = [c for c in ROWS[kind] if not (kind == "stability" and c == "mode")]
     types = [ROWS[kind][c][0] for c in cols]
 

@@ -156,16 +156,17 @@ def test_hot_paths_run_with_one_blas_thread_inside_a_worker(
 ):
     """The same inside sweep worker processes (forked, so they inherit the probes): every
     hot path of every point ran with one BLAS thread, in processes other than this one.
-    The parent's warm start (runner._warm: the shared blade, modes and structural tensors,
+    The parent's warm start (runner.points._warm: the shared blade, modes and structural tensors,
     built once before the fork, with the first point's k = 0 system) runs with one thread
     too, and computes no point: the quasilinearization's rates are the workers' alone."""
     import multiprocessing as mp
     import os
 
     from rotorlab import runner
+    from rotorlab.runner import local
 
     monkeypatch.delenv("ROTORLAB_BLAS_THREADS", raising=False)
-    monkeypatch.setattr(runner, "_mp_context", lambda: mp.get_context("fork"))
+    monkeypatch.setattr(local, "_mp_context", lambda: mp.get_context("fork"))
     log = tmp_path / "threads.log"
     _record_threads(monkeypatch, log)
     res = runner.run_sweep(

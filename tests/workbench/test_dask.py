@@ -12,9 +12,9 @@ Clusters:
   closes at once, servers that answer with HTTP, an SSH banner or binary junk;
 * addresses a user might type (hypothesis): malformed, unknown hosts, closed ports.
 
-The bounds are :data:`rotorlab.runner.DASK_CONNECT_TIMEOUT` (10 s; 5 s here),
-:data:`~rotorlab.runner.DASK_ANSWER_TIMEOUT` (30 s; 5 s here) and
-:data:`~rotorlab.runner.DASK_NO_WORKER_TIMEOUT` (120 s; 4 s here), patched down so
+The bounds are :data:`rotorlab.runner.cluster.DASK_CONNECT_TIMEOUT` (10 s; 5 s here),
+:data:`~rotorlab.runner.cluster.DASK_ANSWER_TIMEOUT` (30 s; 5 s here) and
+:data:`~rotorlab.runner.cluster.DASK_NO_WORKER_TIMEOUT` (120 s; 4 s here), patched down so
 the suite stays fast; each test asserts its wait against them.
 
 Machinery checks, not independent physics: the same Analysis runs on both sides of each
@@ -48,7 +48,7 @@ from hypothesis import strategies as st
 
 distributed = pytest.importorskip("distributed")
 
-import rotorlab.runner as runner  # noqa: E402
+import rotorlab.runner.cluster as runner_cluster  # noqa: E402
 from rotorlab.errors import ClusterError, InputError, RotorlabWarning  # noqa: E402
 from rotorlab.runner import run_sweep  # noqa: E402
 
@@ -66,11 +66,11 @@ DASK = shutil.which("dask")
 
 @pytest.fixture
 def fast_bounds(monkeypatch):
-    monkeypatch.setattr(runner, "DASK_CONNECT_TIMEOUT", CONNECT)
-    monkeypatch.setattr(runner, "DASK_ANSWER_TIMEOUT", ANSWER)
-    monkeypatch.setattr(runner, "DASK_NO_WORKER_TIMEOUT", NO_WORKER)
-    monkeypatch.setattr(runner, "DASK_NOTE_AFTER", 1.0)
-    monkeypatch.setattr(runner, "DASK_POLL", 0.2)
+    monkeypatch.setattr(runner_cluster, "DASK_CONNECT_TIMEOUT", CONNECT)
+    monkeypatch.setattr(runner_cluster, "DASK_ANSWER_TIMEOUT", ANSWER)
+    monkeypatch.setattr(runner_cluster, "DASK_NO_WORKER_TIMEOUT", NO_WORKER)
+    monkeypatch.setattr(runner_cluster, "DASK_NOTE_AFTER", 1.0)
+    monkeypatch.setattr(runner_cluster, "DASK_POLL", 0.2)
 
 
 @pytest.fixture(scope="module")
@@ -238,7 +238,7 @@ class _Cluster:
 
     def wait_for_workers(self, n: int, timeout: float = 120.0) -> None:
         t0 = time.monotonic()
-        while runner._probe_scheduler(self.address).get("n_workers", 0) < n:
+        while runner_cluster._probe_scheduler(self.address).get("n_workers", 0) < n:
             if time.monotonic() - t0 > timeout:
                 raise RuntimeError(f"fewer than {n} Dask workers after {timeout} s")
             time.sleep(0.1)
@@ -363,7 +363,7 @@ def test_a_worker_that_comes_back_in_time_lets_the_sweep_finish(
     """Every worker killed and a new one started (a worker needs a few seconds to start:
     the no-worker bound is 120 s here): the sweep notes that it waits, then finishes
     with the serial sweep's table."""
-    monkeypatch.setattr(runner, "DASK_NO_WORKER_TIMEOUT", 120.0)
+    monkeypatch.setattr(runner_cluster, "DASK_NO_WORKER_TIMEOUT", 120.0)
     out = tmp_path / "out"
     cluster = _Cluster(tmp_path)
     try:

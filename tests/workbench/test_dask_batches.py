@@ -12,7 +12,7 @@ import pytest
 
 distributed = pytest.importorskip("distributed")
 
-import rotorlab.runner as runner  # noqa: E402
+import rotorlab.runner.cluster as runner_cluster  # noqa: E402
 from rotorlab.runner import dask_batches, run_sweep  # noqa: E402
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
@@ -20,7 +20,7 @@ pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 #: sizes of the batches computed (a module-level function and list: the task's function
 #: is pickled by reference, so the worker threads of this process call this one)
 SIZES: list[int] = []
-_REAL = runner.compute_points
+_REAL = runner_cluster.compute_points
 
 
 def _counting(items):
@@ -44,7 +44,7 @@ def test_batches_cover_every_point_once_in_order(points, workers, size, count):
     assert [it["index"] for b in batches for it in b] == list(range(points))
     assert len(batches) == count
     assert {len(b) for b in batches[:-1]} <= {size} and 1 <= len(batches[-1]) <= size
-    assert runner.DASK_TASKS_PER_WORKER == 4 and runner.DASK_MAX_BATCH == 16
+    assert runner_cluster.DASK_TASKS_PER_WORKER == 4 and runner_cluster.DASK_MAX_BATCH == 16
 
 
 def test_a_local_cluster_sweep_runs_batches_and_equals_serial(tmp_path, monkeypatch):
@@ -54,7 +54,7 @@ def test_a_local_cluster_sweep_runs_batches_and_equals_serial(tmp_path, monkeypa
     params = {"mu": [round(0.04 * i, 2) for i in range(10)]}
     serial = run_sweep("soft-inplane", params, kind="stability", workers=1, progress=False)
     SIZES.clear()
-    monkeypatch.setattr(runner, "compute_points", _counting)
+    monkeypatch.setattr(runner_cluster, "compute_points", _counting)
     with distributed.LocalCluster(
         n_workers=2,
         threads_per_worker=1,

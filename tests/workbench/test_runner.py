@@ -210,7 +210,7 @@ def test_tracking_follows_the_eigenvectors_along_the_first_parameter():
     """Machinery, on made-up records: where two points' own labels swap but their
     eigenvectors do not, the table keeps each eigenvector's first label; tracking runs along
     the first parameter for each value of the second, and a failed point restarts it."""
-    from rotorlab.runner import _track_records
+    from rotorlab.runner.tracking import track_records
 
     e1, e2 = [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]
     grid = []
@@ -218,7 +218,7 @@ def test_tracking_follows_the_eigenvectors_along_the_first_parameter():
         swapped = mu == 0.1 and lf == 0.6  # only this point's own labels are swapped
         labels = ["lag 2", "lag 1"] if swapped else ["lag 1", "lag 2"]
         grid.append(_synthetic(i, {"mu": mu, "lag_frequency": lf}, labels, [e1, e2]))
-    changes = _track_records(grid, ["mu", "lag_frequency"])
+    changes = track_records(grid, ["mu", "lag_frequency"])
     assert sorted((c["index"], c["own"], c["tracked"]) for c in changes) == [
         (2, "lag 1", "lag 2"),
         (2, "lag 2", "lag 1"),
@@ -230,7 +230,7 @@ def test_tracking_follows_the_eigenvectors_along_the_first_parameter():
         _synthetic(1, {"mu": 0.1}, [], [], status="failed"),
         _synthetic(2, {"mu": 0.2}, ["lag 2", "lag 1"], [e1, e2]),
     ]
-    assert _track_records(line, ["mu"]) == []
+    assert track_records(line, ["mu"]) == []
 
 
 def test_tracked_table_equals_the_analysis_sweep(tmp_path):

@@ -1,0 +1,190 @@
+"""Local worker processes for a sweep's points, and the sweep's own process for one.
+
+Workers are forked from the sweep when it has one thread (they inherit its imports and,
+after :func:`rotorlab.runner.points._warm`, the blade's modes and structural tensors), else
+started by a fork server that imports rotorlab once.  A worker never outlives the sweep
+(:func:`_die_with_sweep`), ignores Ctrl-C (the sweep handles it and ends the workers), and
+runs one BLAS thread.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import multiprocessing as mp
+import os
+import select
+import signal
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any
+
+from rotorlab._threads import limit_process
+from rotorlab.errors import RotorlabError
+from rotorlab.runner.points import _warm, compute_point
+
+__all__ = ["available_cpus"]
+
+
+def _serial(items: list[dict]) -> Iterator[dict]:
+    for item in items:
+        yield compute_point(item)
+
+
+#: modules the fork server imports once, so that a new worker starts warm
+_PRELOAD = [
+    "rotorlab.runner",
+    "rotorlab.cases",
+    "rotorlab.analysis",
+    "rotorlab.models",
+    "rotorlab.trim",
+    "rotorlab.equations.assembly",
+    "rotorlab.periodic",
+    "rotorlab.blade",
+    "rotorlab.inflow",
+]
+
+
+def _mp_context() -> Any:
+    """fork when this process has one thread (fast: the workers inherit the imports, and
+    forking is safe without other threads); else a fork server that imports rotorlab once."""
+    methods = mp.get_all_start_methods()
+    if "fork" in methods and threading.active_count() == 1:
+        return mp.get_context("fork")
+    if "forkserver" in methods:
+        ctx = mp.get_context("forkserver")
+        ctx.set_forkserver_preload(_PRELOAD)
+        return ctx
+    return mp.get_context("spawn")  # pragma: no cover - platforms without fork
+
+
+def available_cpus() -> int:
+    """The CPUs this process may run on (its affinity mask where the platform has one)."""
+    try:
+        return max(len(os.sched_getaffinity(0)), 1)
+    except (AttributeError, OSError):  # pragma: no cover - macOS, Windows
+        return max(os.cpu_count() or 1, 1)
+
+
+#: ``prctl`` option: the signal a process gets when its parent dies (linux/prctl.h)
+_PR_SET_PDEATHSIG = 1
+
+
+def _die_with_sweep(sweep: int, forked: bool) -> None:
+    """End this worker process when the sweep ``sweep`` (a pid) ends, however it ends
+    (SIGKILL included).
+
+    A worker forked by the sweep (``forked``) asks the kernel for SIGKILL when its parent
+    dies (Linux, ``prctl(PR_SET_PDEATHSIG)``).  A worker started by a fork server has the
+    fork server as its parent, and the fork server lives as long as any of its workers
+    does (each holds the server's "alive" pipe), so the worker watches the sweep itself:
+    a daemon thread waits on a pidfd of the sweep (Linux >= 5.3; elsewhere it polls the
+    pid twice a second) and ends the worker when the sweep is gone -- then the fork server
+    sees its pipe close and ends too.  If the sweep died before any of this was armed,
+    the worker ends at once.
+    """
+    armed = False
+    if forked and sys.platform.startswith("linux"):
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            armed = libc.prctl(_PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0) == 0
+        except (OSError, AttributeError):  # pragma: no cover - no prctl in this libc
+            armed = False
+    if forked and os.getppid() != sweep:
+        os._exit(1)  # the sweep died before the death signal was armed
+    if armed:
+        return
+    wait = _pidfd_waiter(sweep)
+    threading.Thread(target=wait, name="rotorlab-sweep-watch", daemon=True).start()
+
+
+def _pidfd_waiter(pid: int) -> Any:
+    """A function that returns -- by ending this process -- once process ``pid`` ended."""
+    try:
+        fd = os.pidfd_open(pid)
+    except ProcessLookupError:
+        os._exit(1)
+    except (AttributeError, OSError):  # pragma: no cover - no pidfd: poll the pid
+        fd = None
+
+    def wait() -> None:
+        if fd is not None:
+            poller = select.poll()
+            poller.register(fd, select.POLLIN)
+            while not poller.poll():  # pragma: no cover - returns when pid ends
+                pass
+        else:  # pragma: no cover - platforms without pidfd
+            while True:
+                try:
+                    os.kill(pid, 0)
+                except ProcessLookupError:
+                    break
+                except PermissionError:
+                    pass
+                time.sleep(0.5)
+        os._exit(1)
+
+    return wait
+
+
+def _worker_init(sweep: int, forked: bool, close_fds: tuple[int, ...] = ()) -> None:
+    """Set up a worker process: it dies with the sweep (:func:`_die_with_sweep`); it
+    ignores SIGINT (Ctrl-C reaches the whole process group: the sweep handles it and ends
+    the workers); it closes its inherited copy of the folder lock's descriptor (so that
+    only the sweep holds the lock); one BLAS thread for the whole process (the workers
+    already use every core, and the small matrices of a point are slower with a
+    multi-threaded BLAS: rotorlab._threads.limit_process)."""
+    _die_with_sweep(sweep, forked)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    for fd in close_fds:
+        try:
+            os.close(fd)
+        except OSError:
+            pass
+    limit_process()
+
+
+class _LocalPool:
+    """Local worker processes for the points; :meth:`stop` ends them at once."""
+
+    def __init__(self, items: list[dict], workers: int, lock_fd: int | None) -> None:
+        ctx = _mp_context()
+        fork = ctx.get_start_method() == "fork"
+        if fork and items:
+            _warm(items[0])  # the forked workers start warm (issue 15)
+        self.pool = ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=ctx,
+            initializer=_worker_init,
+            initargs=(os.getpid(), fork, (lock_fd,) if fork and lock_fd is not None else ()),
+        )
+        # submit every point now, before any progress-bar thread exists (a fork then
+        # sees one thread); the workers start here
+        self.futures = [self.pool.submit(compute_point, item) for item in items]
+
+    def records(self) -> Iterator[dict]:
+        for fut in as_completed(self.futures):
+            try:
+                yield fut.result()
+            except BrokenProcessPool:
+                raise RotorlabError(
+                    "a worker process died (killed or out of memory); the finished points "
+                    "are saved: run the sweep again with --resume"
+                ) from None
+
+    def stop(self) -> None:
+        """End the workers now (a point in progress is lost; it is computed again on
+        resume) and wait for them to be gone."""
+        procs = list((getattr(self.pool, "_processes", None) or {}).values())
+        self.pool.shutdown(wait=False, cancel_futures=True)
+        for p in procs:
+            if p.is_alive():
+                p.kill()
+        for p in procs:
+            p.join(timeout=10)
+
+    def close(self) -> None:
+        self.pool.shutdown(wait=True)

@@ -1,0 +1,377 @@
+"""Running a sweep: :func:`run_sweep` -- the plan, the folder, the points on an executor,
+the table.
+
+The executor is the sweep's own process (``workers=1``), local worker processes
+(:mod:`rotorlab.runner.local`, the default) or a Dask cluster
+(:mod:`rotorlab.runner.cluster`).  Each finished point is written to the folder at once;
+SIGINT, SIGTERM and SIGHUP stop the sweep after the point being written, end the workers
+and raise :class:`SweepInterrupted`; every run (or resume) is logged in the folder's plan.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import os
+import signal
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+from rotorlab import results as _results
+from rotorlab._checks import check_int
+from rotorlab._folder import PLAN, FolderLock, defer_or_run, point_path, write_atomic
+from rotorlab.errors import ClusterError, FolderError, InputError, SweepDataError
+from rotorlab.runner.cluster import _DaskPool, _scheduler_address
+from rotorlab.runner.folder import log_run, make_folder, prepare_folder
+from rotorlab.runner.local import _LocalPool, _serial, available_cpus
+from rotorlab.runner.plan import note, plan_sweep
+from rotorlab.runner.tracking import track_records
+
+__all__ = ["SweepInterrupted", "run_sweep"]
+
+
+class SweepInterrupted(KeyboardInterrupt):
+    """The sweep was stopped by a signal (SIGINT, i.e. Ctrl-C, SIGTERM or SIGHUP) after
+    its finished points were saved and its worker processes ended; ``signum`` is the
+    signal's number (the command exits with status 128 + signum)."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.signum = int(signum)
+
+
+_SIGNALS = tuple(
+    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
+)
+
+
+@contextmanager
+def _signals_interrupt() -> Iterator[None]:
+    """SIGINT, SIGTERM and SIGHUP raise :class:`SweepInterrupted` in the sweep (in the
+    main thread only: elsewhere Python cannot install handlers), deferred past a point
+    file being written (:func:`rotorlab._folder.critical`); the previous handlers are
+    restored afterwards."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: Any) -> None:
+        def fire() -> None:
+            raise SweepInterrupted(signum)
+
+        defer_or_run(fire)
+
+    old = {}
+    try:
+        for s in _SIGNALS:
+            old[s] = signal.signal(s, handler)
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def run_sweep(
+    case: Any = "soft-inplane",
+    parameters: dict[str, Any] | None = None,
+    *,
+    kind: str | None = None,
+    out: str | os.PathLike | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    resume: bool = False,
+    overwrite: bool = False,
+    progress: bool = True,
+    max_points: int | None = None,
+    command: list[str] | None = None,
+) -> Any:
+    """Run a sweep of a case over one or more parameters.
+
+    Parameters
+    ----------
+    case : str, path, CaseFile, Analysis, RotorCase or dict
+        A shipped case name, a ``.toml`` case file, an :class:`~rotorlab.analysis.Analysis`
+        built in Python (its case and its settings, written to the sweep's case file and
+        read back identically), or a case built in Python (with the default settings).
+    parameters : dict, optional
+        Parameter name -> values (list, ``"START:STOP:STEP"`` or ``{"start", "stop",
+        "step"}``); several make a grid (Cartesian product, the last varying fastest).
+        Names: any flat case parameter (``mu``, ``C_W``, ``damping_lag``, ``cd0``,
+        ``lock_number`` ...) and ``flap_frequency``, ``lag_frequency``,
+        ``torsion_frequency`` (the blade rebuilt from target rotating frequencies).
+        Default: the case file's ``[sweep]``.
+    kind : {"stability", "response", "trim", "modes"}, optional
+        What each point computes (default: the case file's ``sweep.kind``).
+    out : path, optional
+        Folder for the per-point files, ``results.csv`` and ``results.json``; without
+        it nothing is written and nothing can be resumed.  One sweep at a time holds a
+        folder (a second one is refused while the first runs).  A folder that already
+        holds this very sweep, complete, is not computed again: its table and sidecar are
+        rewritten from its point files.
+    workers : int, optional
+        Local worker processes (default: the CPUs available); never more than the points
+        to compute or the CPUs available (a larger request is reduced, with a
+        :class:`~rotorlab.errors.RotorlabWarning`); 1 computes in this process.
+    scheduler : str, optional
+        Address of a Dask ``distributed`` scheduler (``tcp://host:8786``); the points
+        run on its workers (which must have rotorlab installed).
+    resume : bool
+        Continue the sweep in ``out``: finished points are kept, not recomputed; a point
+        file that is damaged (not a valid point record) is computed again and a damaged
+        ``sweep.json`` rebuilt, each with a warning.
+    overwrite : bool
+        Discard a sweep already in ``out`` and start again.
+    progress : bool
+        Show a progress bar (tqdm, on stderr).
+    max_points : int, optional
+        Refuse a grid larger than this before any work.
+    command : list of str, optional
+        The command line, recorded in the provenance.
+
+    Returns
+    -------
+    rotorlab.results.Results
+        The tidy table, the per-point records and the provenance.
+
+    Raises
+    ------
+    InputError
+        Bad case, parameters, folder or options -- all before any point is computed.
+    FolderError
+        The folder cannot be written (full disk, read-only) or another sweep holds it;
+        the points finished before are kept.
+    SweepInterrupted
+        SIGINT (Ctrl-C), SIGTERM or SIGHUP: raised after the worker processes have ended
+        and the finished points are saved (resume with ``resume=True``); a
+        ``KeyboardInterrupt``.
+
+    Notes
+    -----
+    Worker processes never outlive the sweep: they end with it whatever ends it (a
+    signal, an error, SIGKILL of the sweep: on Linux the kernel kills them,
+    ``PR_SET_PDEATHSIG``).
+    """
+    workers, scheduler = _check_options(workers, scheduler, resume, overwrite, out)
+    with _signals_interrupt():
+        cf = plan_sweep(case, parameters, kind=kind, max_points=max_points)
+        out_path = Path(out) if out is not None else None
+        if out_path is None:
+            return _execute(cf, None, None, workers, scheduler, False, False, progress, command)
+        make_folder(out_path)
+        with FolderLock(out_path, command) as lock:
+            return _execute(
+                cf, out_path, lock, workers, scheduler, resume, overwrite, progress, command
+            )
+
+
+def _check_options(
+    workers: Any, scheduler: Any, resume: bool, overwrite: bool, out: Any
+) -> tuple[int | None, str | None]:
+    """The options of :func:`run_sweep` that need no case (InputError naming a bad one);
+    returns ``workers`` as an int and ``scheduler`` as ``SCHEME://HOST:PORT``."""
+    if workers is not None:
+        workers = check_int("workers", workers, minimum=1)
+    if scheduler is not None and (not isinstance(scheduler, str) or not scheduler.strip()):
+        raise InputError(
+            f"scheduler must be an address such as tcp://127.0.0.1:8786, got {scheduler!r}",
+            parameter="scheduler",
+        )
+    if scheduler is not None:
+        scheduler = _scheduler_address(scheduler)
+    if resume and overwrite:
+        raise InputError("resume and overwrite exclude each other", parameter="resume")
+    if resume and out is None:
+        raise InputError(
+            "resume needs the output folder of the sweep (--out DIR)", parameter="resume"
+        )
+    return workers, scheduler
+
+
+def _execute(
+    cf: Any,
+    out_path: Path | None,
+    lock: FolderLock | None,
+    workers: int | None,
+    scheduler: str | None,
+    resume: bool,
+    overwrite: bool,
+    progress: bool,
+    command: list[str] | None,
+) -> Any:
+    """The body of :func:`run_sweep` (the folder, if any, locked): the points to do, on
+    their executor, logged as a run of the folder; then the results."""
+    points = cf.sweep.points()
+    done: dict[int, dict] = {}
+    complete = False
+    if out_path is not None:
+        done, complete = prepare_folder(out_path, cf, points, resume, overwrite)
+    todo = [
+        {"index": i, "kind": cf.sweep.kind, "case": cf.data, "values": values}
+        for i, values in enumerate(points)
+        if i not in done
+    ]
+    mode, n_workers = _executor(workers, scheduler, len(todo), complete)
+    records = dict(done)
+    started = time.time()
+    stopped: str | None = None
+    runs: list[dict[str, Any]] = []
+    try:
+        bar = (len(points), progress and not complete)
+        _compute(todo, mode, n_workers, scheduler, lock, out_path, records, bar)
+    except SweepInterrupted as exc:
+        stopped = signal.Signals(exc.signum).name
+        raise
+    except (ClusterError, FolderError) as exc:
+        stopped = type(exc).__name__
+        if out_path is None:
+            raise
+        raise type(exc)(
+            f"{exc}; the {len(records)} finished points are saved in {str(out_path)!r}: run "
+            "the sweep again with --resume to compute the rest",
+            **exc.diagnostics,
+        ) from None
+    except KeyboardInterrupt:
+        stopped = "SIGINT"
+        raise
+    except BaseException as exc:
+        stopped = type(exc).__name__
+        raise
+    finally:
+        if out_path is not None and (out_path / PLAN).exists():
+            run = {
+                "started": _iso(started),
+                "finished": _iso(time.time()),
+                "wall_time_s": round(time.time() - started, 3),
+                "computed": len(records) - len(done),
+                "skipped": len(done),
+                "executor": mode,
+                "workers": n_workers if mode == "processes" else (1 if mode == "serial" else None),
+                "scheduler": scheduler,
+                "interrupted": stopped is not None,
+                "stopped_by": stopped,
+                "command": list(command) if command is not None else None,
+            }
+            try:
+                runs = log_run(out_path, run)
+            except (FolderError, SweepDataError):
+                if stopped is None:
+                    raise
+    return _results_of(cf, records, runs, command, out_path)
+
+
+def _executor(
+    workers: int | None, scheduler: str | None, todo: int, complete: bool
+) -> tuple[str, int]:
+    """(mode, local workers) for ``todo`` points: ``"dask"``, ``"processes"``,
+    ``"serial"`` or ``"none"`` (the folder held this very sweep, complete)."""
+    cpus = available_cpus()
+    wanted = workers if workers is not None else cpus
+    n_workers = max(1, min(wanted, cpus, todo))
+    if workers is not None and workers > cpus and todo > cpus:
+        note(
+            f"workers = {workers} asks for more processes than the {cpus} CPUs available; "
+            f"the sweep uses {cpus}"
+        )
+    mode = "dask" if scheduler else ("serial" if n_workers == 1 or todo <= 1 else "processes")
+    return ("none" if complete else mode), n_workers
+
+
+def _compute(
+    todo: list[dict],
+    mode: str,
+    n_workers: int,
+    scheduler: str | None,
+    lock: FolderLock | None,
+    out_path: Path | None,
+    records: dict[int, dict],
+    bar: tuple[int, bool],
+) -> None:
+    """The points of ``todo`` on their executor, each written to the folder (if any) and
+    put in ``records`` as it finishes; the executor's workers end whatever ends this."""
+    progress = None
+    pool: Any = None
+    try:
+        if mode == "dask":
+            pool = _DaskPool(todo, scheduler)
+            stream = pool.records()
+        elif mode == "processes":
+            pool = _LocalPool(todo, n_workers, lock.fd if lock is not None else None)
+            stream = pool.records()
+        else:
+            stream = _serial(todo)
+        progress = _progress_bar(bar[0], len(records), bar[1])
+        for rec in stream:
+            if out_path is not None:
+                write_atomic(point_path(out_path, rec["index"]), json.dumps(rec))
+            records[rec["index"]] = rec
+            if progress is not None:
+                progress.update(1)
+                if rec["status"] != "ok":
+                    progress.set_postfix_str(
+                        f"{sum(r['status'] != 'ok' for r in records.values())} failed"
+                    )
+        if pool is not None:
+            pool.close()
+            pool = None
+    finally:
+        if pool is not None:
+            pool.stop()
+        if progress is not None:
+            progress.close()
+
+
+def _results_of(
+    cf: Any,
+    records: dict[int, dict],
+    runs: list[dict[str, Any]],
+    command: list[str] | None,
+    out_path: Path | None,
+) -> Any:
+    """The :class:`rotorlab.results.Results` of the finished points (saved to the folder,
+    if any): the tidy table with tracked mode labels, and the provenance."""
+    ordered = [records[i] for i in sorted(records)]
+    prov = _results.provenance(cf, runs=runs, command=command)
+    if cf.sweep.kind == "stability":
+        ordered = copy.deepcopy(ordered)  # the point files keep the points' own labels
+        prov["mode_tracking"] = {
+            "method": "MAC of the Floquet eigenvectors at psi = 0, along "
+            f"{list(cf.sweep.parameters)[0]!r}",
+            "relabelled": track_records(ordered, list(cf.sweep.parameters)),
+        }
+    table = _results.assemble(ordered, cf.sweep.kind, list(cf.sweep.parameters))
+    res = _results.Results(
+        kind=cf.sweep.kind,
+        parameters=list(cf.sweep.parameters),
+        table=table,
+        provenance=prov,
+        records=ordered,
+        directory=out_path,
+    )
+    if out_path is not None:
+        _results.save(res, out_path)
+    return res
+
+
+def _iso(t: float) -> str:
+    return time.strftime("%Y-%m-%dT%H:%M:%S%z", time.localtime(t))
+
+
+def _progress_bar(total: int, initial: int, enabled: bool) -> Any:
+    if not enabled:
+        return None
+    from tqdm import tqdm  # start-up: tqdm (~50 ms) only when a bar is shown
+
+    return tqdm(
+        total=total,
+        initial=initial,
+        desc="sweep",
+        unit="point",
+        file=sys.stderr,
+        dynamic_ncols=True,
+        mininterval=0.2,
+    )
