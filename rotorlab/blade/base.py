@@ -24,6 +24,7 @@ import numpy as np
 
 from rotorlab._fields import Spec
 from rotorlab._gauss import gauss_legendre
+from rotorlab.blade.modes import check_mode_request, first_frequency_scale, solve_rotating_modes
 from rotorlab.blade.sections import FAMILY_STIFFNESS, Sections
 from rotorlab.blade.sections import span_stations as _span
 from rotorlab.errors import InputError
@@ -242,8 +243,6 @@ class Blade(ABC):
             A target outside what any stiffness gives, or a blade that cannot scale its
             stiffness (named).
         """
-        from rotorlab.blade.modes import first_frequency_scale
-
         out: Blade = self
         for family, target in _targets(flap=flap, lag=lag, torsion=torsion).items():
             out = first_frequency_scale(out, family, target, basis)
@@ -295,8 +294,6 @@ class Blade(ABC):
             ``.flap``, ``.lag``, ``.torsion`` mode families.  The same object is returned
             for the same arguments.
         """
-        from rotorlab.blade.modes import check_mode_request, solve_rotating_modes
-
         flap, lag, torsion, basis, quadrature, speed_ratio = check_mode_request(
             flap, lag, torsion, basis, quadrature, speed_ratio
         )

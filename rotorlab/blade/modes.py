@@ -36,11 +36,12 @@ from typing import Any
 import attrs
 import numpy as np
 import scipy.linalg
+from scipy.optimize import brentq
 
-from rotorlab._checks import check_finite, check_int, check_positive, check_range
+from rotorlab._checks import check_finite, check_int, check_positive, check_range, check_scalar
 from rotorlab._gauss import gauss_legendre
 from rotorlab.blade.basis import cantilever_modes, torsion_modes
-from rotorlab.blade.sections import Sections, span_stations
+from rotorlab.blade.sections import FAMILY_STIFFNESS, Sections, span_stations
 from rotorlab.errors import ConvergenceError, InputError
 
 __all__ = [
@@ -662,8 +663,6 @@ def coupled_bending_frequencies(
     numpy.ndarray
         (n_modes,) frequencies, ascending, in units of the nominal rotor speed.
     """
-    from rotorlab._checks import check_scalar
-
     theta0 = check_scalar("pitch", pitch)
     n_basis = check_int("basis", basis, minimum=1)
     n = check_int("n_modes", n_modes, minimum=1)
@@ -711,10 +710,6 @@ def first_frequency_scale(blade: Any, family: str, target: float, basis: int) ->
         When no stiffness in that range gives the target (below the centrifugal frequency
         of a vanishing stiffness, or above what 1e8 gives).
     """
-    from scipy.optimize import brentq
-
-    from rotorlab.blade.sections import FAMILY_STIFFNESS
-
     field = FAMILY_STIFFNESS[family]
     x = np.linspace(0.0, 1.0, 65)
     peak = float(np.max(getattr(blade.sections(x), field)))

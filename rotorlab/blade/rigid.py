@@ -26,7 +26,7 @@ import attrs
 import numpy as np
 
 from rotorlab._fields import option
-from rotorlab.blade.base import Blade
+from rotorlab.blade.base import Blade, _targets
 from rotorlab.blade.sections import Sections
 from rotorlab.errors import InputError
 
@@ -215,8 +215,6 @@ class RigidBlade(Blade):
     ) -> RigidBlade:
         """The rigid blade's rotating frequencies are its fields (``torsion`` is the pitch
         frequency); ``basis`` does not enter (one rigid mode per family)."""
-        from rotorlab.blade.base import _targets
-
         t = _targets(flap=flap, lag=lag, torsion=torsion)
         names = {"flap": "flap_frequency", "lag": "lag_frequency", "torsion": "pitch_frequency"}
         return attrs.evolve(self, **{names[f]: v for f, v in t.items()}) if t else self

@@ -22,6 +22,7 @@ cost no accuracy.
 from __future__ import annotations
 
 import csv
+import difflib
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, ClassVar
@@ -87,8 +88,6 @@ def _canonical(name: str) -> str:
     key = name.strip()
     key = _ALIASES.get(key, key)
     if key not in SECTION_FIELDS:
-        import difflib
-
         close = difflib.get_close_matches(key, list(SECTION_FIELDS) + list(_ALIASES), n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""
         raise InputError(
@@ -274,6 +273,7 @@ class TabulatedBlade(Blade):
             ``EI_lag``, ``GJ``), each a pint quantity of the dimension of
             :data:`DIMENSIONAL_UNITS` (plain numbers are read in those SI units).
         """
+        # start-up: pint (~0.7 s to import) only for a blade built from quantities
         from rotorlab.units import magnitude
 
         r = magnitude(radius, "radius", "m")
@@ -336,58 +336,12 @@ class TabulatedBlade(Blade):
         reference_mass, interpolation, precone
             As :meth:`from_dimensional`.
         """
-        from rotorlab.units import Q_
-
         path = Path(path)
-        try:
-            with path.open(newline="") as fh:
-                rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
-        except OSError as exc:
-            raise InputError(f"cannot read blade table {str(path)!r}: {exc}") from exc
-        if len(rows) < 4:
-            raise InputError(
-                f"blade table {str(path)!r} needs a header row, a units row and >= 2 stations"
-            )
-        names = [c.strip() for c in rows[0]]
-        units = [c.strip() for c in rows[1]]
-        if len(units) != len(names):
-            raise InputError(
-                f"blade table {str(path)!r}: the units row has {len(units)} entries for "
-                f"{len(names)} columns"
-            )
-        try:
-            data = np.array([[float(c) for c in row] for row in rows[2:]], dtype=float)
-        except ValueError as exc:
-            raise InputError(f"blade table {str(path)!r}: non-numeric entry ({exc})") from exc
-        if data.shape[1] != len(names):
-            raise InputError(f"blade table {str(path)!r}: ragged rows")
-        station_name, station_unit = names[0], units[0]
+        names, units, data = _read_table(path)
         columns = dict(zip(names[1:], data[:, 1:].T, strict=True))
         col_units = dict(zip(names[1:], units[1:], strict=True))
         dimensional = any(u.lower() not in _NONDIM_UNITS for u in units[1:])
-        hub = 0.0
-        if station_name == "x":
-            stations = data[:, 0]
-        elif station_name == "r":
-            r_st = Q_(data[:, 0], station_unit)
-            if radius is None:
-                radius = r_st[-1]
-            r_m = r_st.to("m").magnitude
-            from rotorlab.units import magnitude
-
-            rad_m = magnitude(radius, "radius", "m")
-            stations = (r_m - r_m[0]) / (r_m[-1] - r_m[0])
-            hub = r_m[0] / rad_m
-            if abs(r_m[-1] - rad_m) > 1e-9 * rad_m:
-                raise InputError(
-                    f"blade table {str(path)!r}: the last station r = {r_m[-1]!r} m must be the "
-                    f"tip, radius = {rad_m!r} m"
-                )
-        else:
-            raise InputError(
-                f"blade table {str(path)!r}: the first column must be 'x' (span fraction) or "
-                f"'r' (radial station), got {station_name!r}"
-            )
+        stations, hub, radius = _stations(path, names[0], units[0], data[:, 0], radius)
         if not dimensional:
             return cls.nondimensional(
                 stations,
@@ -400,22 +354,8 @@ class TabulatedBlade(Blade):
             raise InputError(
                 f"blade table {str(path)!r} has dimensional columns: give radius and rotor_speed"
             )
-        quantities: dict[str, Any] = {}
-        for name, col in columns.items():
-            unit = col_units[name]
-            canon = _canonical(name)
-            if unit.lower() in _NONDIM_UNITS:
-                raise InputError(
-                    f"blade table {str(path)!r}: column {name!r} has no unit in a dimensional "
-                    f"table; expected a unit of {DIMENSIONAL_UNITS[canon]}"
-                )
-            try:
-                quantities[canon] = Q_(col, unit)
-            except Exception as exc:  # pint raises several types for bad unit strings
-                raise InputError(
-                    f"blade table {str(path)!r}: cannot read unit {unit!r} of column {name!r}"
-                ) from exc
-        from rotorlab.units import Q_ as _Q
+        # start-up: pint (~0.7 s to import) only for a dimensional table
+        from rotorlab.units import Q_
 
         return cls.from_dimensional(
             stations,
@@ -423,13 +363,92 @@ class TabulatedBlade(Blade):
             rotor_speed=rotor_speed,
             reference_mass=reference_mass,
             interpolation=interpolation,
-            hub_offset=_Q(hub * _radius_m(radius), "m"),
+            hub_offset=Q_(hub * _radius_m(radius), "m"),
             precone=precone,
-            **quantities,
+            **_quantities(path, columns, col_units),
         )
 
 
+def _read_table(path: Path) -> tuple[list[str], list[str], np.ndarray]:
+    """The column names, the units row and the numbers of a blade table's CSV file."""
+    try:
+        with path.open(newline="") as fh:
+            rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
+    except OSError as exc:
+        raise InputError(f"cannot read blade table {str(path)!r}: {exc}") from exc
+    if len(rows) < 4:
+        raise InputError(
+            f"blade table {str(path)!r} needs a header row, a units row and >= 2 stations"
+        )
+    names = [c.strip() for c in rows[0]]
+    units = [c.strip() for c in rows[1]]
+    if len(units) != len(names):
+        raise InputError(
+            f"blade table {str(path)!r}: the units row has {len(units)} entries for "
+            f"{len(names)} columns"
+        )
+    try:
+        data = np.array([[float(c) for c in row] for row in rows[2:]], dtype=float)
+    except ValueError as exc:
+        raise InputError(f"blade table {str(path)!r}: non-numeric entry ({exc})") from exc
+    if data.shape[1] != len(names):
+        raise InputError(f"blade table {str(path)!r}: ragged rows")
+    return names, units, data
+
+
+def _stations(
+    path: Path, name: str, unit: str, column: np.ndarray, radius: Any
+) -> tuple[np.ndarray, float, Any]:
+    """The span stations x0 / l of a table's first column (``x``, or ``r`` with its unit),
+    the hub offset e1 / R and the radius (an ``r`` column's tip when none is given)."""
+    if name == "x":
+        return column, 0.0, radius
+    if name != "r":
+        raise InputError(
+            f"blade table {str(path)!r}: the first column must be 'x' (span fraction) or "
+            f"'r' (radial station), got {name!r}"
+        )
+    # start-up: pint (~0.7 s to import) only for a table of radial stations with a unit
+    from rotorlab.units import Q_, magnitude
+
+    r_st = Q_(column, unit)
+    if radius is None:
+        radius = r_st[-1]
+    r_m = r_st.to("m").magnitude
+    rad_m = magnitude(radius, "radius", "m")
+    stations = (r_m - r_m[0]) / (r_m[-1] - r_m[0])
+    hub = r_m[0] / rad_m
+    if abs(r_m[-1] - rad_m) > 1e-9 * rad_m:
+        raise InputError(
+            f"blade table {str(path)!r}: the last station r = {r_m[-1]!r} m must be the "
+            f"tip, radius = {rad_m!r} m"
+        )
+    return stations, hub, radius
+
+
+def _quantities(path: Path, columns: dict, col_units: dict) -> dict[str, Any]:
+    """The columns of a dimensional table as pint quantities, by canonical field name."""
+    from rotorlab.units import Q_  # start-up: pint, see TabulatedBlade.from_csv
+
+    quantities: dict[str, Any] = {}
+    for name, col in columns.items():
+        unit = col_units[name]
+        canon = _canonical(name)
+        if unit.lower() in _NONDIM_UNITS:
+            raise InputError(
+                f"blade table {str(path)!r}: column {name!r} has no unit in a dimensional "
+                f"table; expected a unit of {DIMENSIONAL_UNITS[canon]}"
+            )
+        try:
+            quantities[canon] = Q_(col, unit)
+        except Exception as exc:  # pint raises several types for bad unit strings
+            raise InputError(
+                f"blade table {str(path)!r}: cannot read unit {unit!r} of column {name!r}"
+            ) from exc
+    return quantities
+
+
 def _radius_m(radius: Any) -> float:
-    from rotorlab.units import magnitude
+    from rotorlab.units import magnitude  # start-up: pint, see TabulatedBlade.from_csv
 
     return magnitude(radius, "radius", "m")

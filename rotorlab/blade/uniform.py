@@ -19,6 +19,7 @@ precone zero.
 
 from __future__ import annotations
 
+import difflib
 import math
 from functools import lru_cache
 from typing import Any, ClassVar
@@ -30,7 +31,8 @@ from scipy.optimize import brentq
 
 from rotorlab._checks import check_int, check_scalar
 from rotorlab._fields import option
-from rotorlab.blade.base import Blade, ReferenceScales, _targets
+from rotorlab.blade.base import Blade, ReferenceScales, _span, _targets
+from rotorlab.blade.modes import Quadrature, _family_matrices
 from rotorlab.blade.sections import (
     FAMILY_STIFFNESS,
     SECTION_FIELDS,
@@ -166,8 +168,6 @@ class UniformBlade(Blade):
 
     def tension(self, x: np.ndarray) -> np.ndarray:
         """T / (m0 Omega^2 R^2) = m l [e1 (1 - x) + l (1 - x^2) / 2] (closed form)."""
-        from rotorlab.blade.base import _span
-
         x = _span(x)
         ell = self.length
         return self.mass * ell * (self.hub_offset * (1.0 - x) + ell * (1.0 - x * x) / 2.0)
@@ -249,6 +249,7 @@ class UniformBlade(Blade):
         hub_offset
             e1, length.
         """
+        # start-up: pint (~0.7 s to import) only for a blade built from quantities
         from rotorlab.units import magnitude
 
         r = magnitude(radius, "radius", "m")
@@ -367,8 +368,6 @@ def _known(kwargs: dict[str, Any], cls: type) -> None:
     }
     unknown = sorted(set(kwargs) - names)
     if unknown:
-        import difflib
-
         hints = []
         for u in unknown:
             close = difflib.get_close_matches(u, sorted(names), n=1)
@@ -379,8 +378,6 @@ def _known(kwargs: dict[str, Any], cls: type) -> None:
 
 
 def _first_frequency(blade: UniformBlade, family: str, n_basis: int) -> float:
-    from rotorlab.blade.modes import _family_matrices
-
     quad = _quadrature_for(n_basis)
     stiff, mass = _family_matrices(
         family,
@@ -397,8 +394,6 @@ def _first_frequency(blade: UniformBlade, family: str, n_basis: int) -> float:
 
 @lru_cache(maxsize=8)
 def _quadrature_for(n_basis: int) -> Any:
-    from rotorlab.blade.modes import Quadrature
-
     return Quadrature(max(96, 12 * n_basis))
 
 

@@ -65,6 +65,7 @@ import numpy as np
 
 from rotorlab._checks import check_int
 from rotorlab.errors import InputError
+from rotorlab.periodic import FloquetResult, LinearPeriodicSystem
 
 __all__ = ["Multiblade"]
 
@@ -222,8 +223,6 @@ class Multiblade:
             knows the blades are identical; the transformation itself is 2 pi-periodic),
             default ``system.period``.
         """
-        from rotorlab.periodic import LinearPeriodicSystem
-
         if system.n != self.n_states:
             raise InputError(
                 f"the system has {system.n} states, the multiblade layout {self.n_states}",
@@ -283,8 +282,6 @@ class Multiblade:
         solver : PeriodicSolver
             Any solver that forms the monodromy (harmonic balance does not).
         """
-        from rotorlab.periodic import FloquetResult, LinearPeriodicSystem
-
         tau = 2.0 * np.pi / self.n_blades
         sys_tau = LinearPeriodicSystem(
             lambda psi: system.A_grid(np.atleast_1d(psi)) if np.ndim(psi) else system.A(psi),

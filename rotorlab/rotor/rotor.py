@@ -38,9 +38,15 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+import attrs
 import numpy as np
 
+from rotorlab._checks import check_int
+from rotorlab.body.base import BodyModel
 from rotorlab.errors import InputError
+from rotorlab.inflow.dynamic import InflowDynamics
+from rotorlab.models.base import AeroelasticModel
+from rotorlab.periodic import LinearPeriodicSystem
 from rotorlab.rotor.multiblade import Multiblade
 
 __all__ = ["Rotor", "hub_rotation"]
@@ -91,11 +97,6 @@ class Rotor:
         body: Any = None,
         inflow: Any = None,
     ) -> None:
-        from rotorlab._checks import check_int
-        from rotorlab.body.base import BodyModel
-        from rotorlab.inflow.dynamic import InflowDynamics
-        from rotorlab.models.base import AeroelasticModel
-
         if isinstance(blades, AeroelasticModel):
             if n_blades is None:
                 raise InputError(
@@ -229,13 +230,7 @@ class Rotor:
         ni = 0 if inflow is None else inflow.n_states
         ns = N * n + nb
         m = psi.size
-        M2 = np.zeros((m, ns, ns))
-        C2 = np.zeros((m, ns, ns))
-        K2 = np.zeros((m, ns, ns))
-        E = np.zeros((m, ns, ni))
-        Fu = np.zeros((m, ni, ns))
-        Fud = np.zeros((m, ni, ns))
-        Fn = np.zeros((m, ni, ni))
+        blocks = _Blocks(m, ns, ni)
         # every blade's azimuths, each model evaluated once on all of its blades' azimuths
         psi_b = psi[:, None] + 2.0 * np.pi * np.arange(N)[None, :] / N  # (m, N)
         terms: dict[int, tuple[Any, Any]] = {}
@@ -246,82 +241,52 @@ class Rotor:
             for j, b in enumerate(blades):
                 sl = slice(j * m, (j + 1) * m)
                 terms[b] = (J[sl], _slice_coupling(cp, sl))
+        bs = slice(N * n, ns)
+        Tb = None
         if body is not None:
             Mb, Cb, Kb = (np.asarray(a, dtype=float) for a in body.matrices())
             Tb = np.asarray(body.hub_motion(), dtype=float)
-            bs = slice(N * n, ns)
-            M2[:, bs, bs] -= Mb
-            C2[:, bs, bs] -= Cb
-            K2[:, bs, bs] -= Kb
-            K2[:, bs, bs] += self._prestress(states, body, Tb, self._grid_mean(psi, terms))
+            blocks.M[:, bs, bs] -= Mb
+            blocks.C[:, bs, bs] -= Cb
+            blocks.K[:, bs, bs] -= Kb
+            blocks.K[:, bs, bs] += self._prestress(states, body, Tb, self._grid_mean(psi, terms))
         for b in range(N):
             J, cp = terms[b]
             rb = slice(b * n, (b + 1) * n)
-            K2[:, rb, rb] += J[:, :, :n]
-            C2[:, rb, rb] += J[:, :, n : 2 * n]
-            M2[:, rb, rb] += J[:, :, 2 * n :]
+            blocks.K[:, rb, rb] += J[:, :, :n]
+            blocks.C[:, rb, rb] += J[:, :, n : 2 * n]
+            blocks.M[:, rb, rb] += J[:, :, 2 * n :]
             if cp is None:
                 continue
-            pb = psi_b[:, b]
+            frames = None
             if inflow is not None:
-                # l0 = nu_0, l1 = nu_s sin + nu_c cos, l2 = nu_s cos - nu_c sin (psi_m)
-                Lam = np.zeros((m, 3, ni))
-                Lam[:, 0, 0] = 1.0
-                Lam[:, 1, 1], Lam[:, 1, 2] = np.sin(pb), np.cos(pb)
-                Lam[:, 2, 1], Lam[:, 2, 2] = np.cos(pb), -np.sin(pb)
-                # (C_T, C_1s, C_1c) from (FZ, MX, MY) of this blade
-                R = np.zeros((m, 3, 3))
-                R[:, 0, 0] = 1.0
-                R[:, 1, 1], R[:, 1, 2] = np.cos(pb), -np.sin(pb)
-                R[:, 2, 1], R[:, 2, 2] = -np.sin(pb), -np.cos(pb)
-                E[:, rb] += cp.blade_inflow @ Lam
-                ob = R @ cp.outputs_blade
-                Fu[:, :, rb] += ob[:, :, :n]
-                Fud[:, :, rb] += ob[:, :, n : 2 * n]
-                Fn += R @ cp.outputs_inflow @ Lam
-            if body is None:
-                continue
-            S0, S1, S2 = (hub_rotation(pb, d) @ Tb for d in (0, 1, 2))  # (m, 6, nb)
-            H = cp.blade_hub
-            H0, H1, H2 = H[:, :, :6], H[:, :, 6:12], H[:, :, 12:]
-            K2[:, rb, bs] += H0 @ S0 + H1 @ S1 + H2 @ S2
-            C2[:, rb, bs] += H1 @ S0 + 2.0 * H2 @ S1
-            M2[:, rb, bs] += H2 @ S0
-            St = np.swapaxes(S0, 1, 2)  # (m, nb, 6): T^T S^T
-            HB = cp.hub_blade
-            K2[:, bs, rb] += St @ HB[:, :, :n]
-            C2[:, bs, rb] += St @ HB[:, :, n : 2 * n]
-            M2[:, bs, rb] += St @ HB[:, :, 2 * n :]
-            HH = cp.hub_hub
-            A0, A1, A2 = HH[:, :, :6], HH[:, :, 6:12], HH[:, :, 12:]
-            K2[:, bs, bs] += St @ (A0 @ S0 + A1 @ S1 + A2 @ S2)
-            C2[:, bs, bs] += St @ (A1 @ S0 + 2.0 * A2 @ S1)
-            M2[:, bs, bs] += St @ (A2 @ S0)
-            if inflow is not None:
-                E[:, bs] += St @ cp.hub_inflow @ Lam
-                O = R @ cp.outputs_hub
-                O0, O1 = O[:, :, :6], O[:, :, 6:12]
-                Fu[:, :, bs] += O0 @ S0 + O1 @ S1
-                Fud[:, :, bs] += O1 @ S0
-        # first-order form
+                frames = _inflow_frames(psi_b[:, b], ni)
+                blocks.add_blade_inflow(cp, rb, n, *frames)
+            if body is not None:
+                blocks.add_blade_body(cp, rb, bs, n, psi_b[:, b], Tb, frames)
+        return self._first_order(blocks, ns)
+
+    def _first_order(self, blocks: _Blocks, ns: int) -> np.ndarray:
+        """A(psi) of the second-order blocks (and the inflow states' equations)."""
+        m = blocks.M.shape[0]
         A = np.zeros((m, self.n_states, self.n_states))
         A[:, :ns, ns : 2 * ns] = np.eye(ns)
         try:
-            Minv = np.linalg.inv(M2)
+            Minv = np.linalg.inv(blocks.M)
         except np.linalg.LinAlgError as exc:
             raise InputError(
                 "the rotor's mass matrix is singular (a body coordinate without inertia, or a "
                 "blade deflection beyond the equations' range)"
             ) from exc
-        A[:, ns : 2 * ns, :ns] = -Minv @ K2
-        A[:, ns : 2 * ns, ns : 2 * ns] = -Minv @ C2
-        if inflow is not None:
+        A[:, ns : 2 * ns, :ns] = -Minv @ blocks.K
+        A[:, ns : 2 * ns, ns : 2 * ns] = -Minv @ blocks.C
+        if self.inflow is not None:
             Mn, Ln = self._inflow_matrices
             Mni = np.linalg.inv(Mn)
-            A[:, ns : 2 * ns, 2 * ns :] = -Minv @ E
-            A[:, 2 * ns :, :ns] = Mni @ Fu
-            A[:, 2 * ns :, ns : 2 * ns] = Mni @ Fud
-            A[:, 2 * ns :, 2 * ns :] = Mni @ (Fn - np.linalg.inv(Ln))
+            A[:, ns : 2 * ns, 2 * ns :] = -Minv @ blocks.E
+            A[:, 2 * ns :, :ns] = Mni @ blocks.Fu
+            A[:, 2 * ns :, ns : 2 * ns] = Mni @ blocks.Fud
+            A[:, 2 * ns :, 2 * ns :] = Mni @ (blocks.Fn - np.linalg.inv(Ln))
         return A
 
     def mean_hub_loads(self, states: Sequence[Any] | None = None) -> np.ndarray:
@@ -392,11 +357,7 @@ class Rotor:
         """The rotating-frame perturbation system (period 2 pi) about ``states`` (see
         :meth:`coefficients`), Fourier-sampled on ``samples`` azimuths (a multiple of N:
         every blade's azimuth then lies on the same grid) or evaluated exactly (None)."""
-        from rotorlab.periodic import LinearPeriodicSystem
-
         if samples is not None:
-            from rotorlab._checks import check_int
-
             samples = check_int("samples", samples, minimum=8)
             psi = 2.0 * np.pi * np.arange(samples) / samples
             return LinearPeriodicSystem.from_samples(
@@ -412,12 +373,8 @@ class Rotor:
     def fixed_frame_system(self, states: Sequence[Any] | None = None, samples: int | None = 64):
         """The perturbation system in multiblade coordinates (period 2 pi; for identical
         blades the blade passage 2 pi / N repeats it, see :class:`Multiblade`)."""
-        from rotorlab.periodic import LinearPeriodicSystem
-
         mb = self.multiblade
         if samples is not None:
-            from rotorlab._checks import check_int
-
             samples = check_int("samples", samples, minimum=8)
             psi = 2.0 * np.pi * np.arange(samples) / samples
             A = self.coefficients(psi, states)
@@ -439,9 +396,84 @@ class Rotor:
         return self.multiblade.constant_matrix(self.coefficients(np.array([0.0]), states)[0], 0.0)
 
 
+class _Blocks:
+    """The second-order rotor matrices on m azimuths: M q'' + C q' + K q + E nu = 0 for
+    the blades and the body (ns coordinates), the inflow states' forcing Fu q + Fud q' +
+    Fn nu (ni states); :meth:`Rotor.coefficients` adds each blade's terms."""
+
+    def __init__(self, m: int, ns: int, ni: int) -> None:
+        self.M = np.zeros((m, ns, ns))
+        self.C = np.zeros((m, ns, ns))
+        self.K = np.zeros((m, ns, ns))
+        self.E = np.zeros((m, ns, ni))
+        self.Fu = np.zeros((m, ni, ns))
+        self.Fud = np.zeros((m, ni, ns))
+        self.Fn = np.zeros((m, ni, ni))
+
+    def add_blade_inflow(self, cp: Any, rb: slice, n: int, Lam: np.ndarray, R: np.ndarray):
+        """Blade rows ``rb``: its inflow Jacobian and its loads' share of the inflow
+        forcing."""
+        self.E[:, rb] += cp.blade_inflow @ Lam
+        ob = R @ cp.outputs_blade
+        self.Fu[:, :, rb] += ob[:, :, :n]
+        self.Fud[:, :, rb] += ob[:, :, n : 2 * n]
+        self.Fn += R @ cp.outputs_inflow @ Lam
+
+    def add_blade_body(
+        self,
+        cp: Any,
+        rb: slice,
+        bs: slice,
+        n: int,
+        pb: np.ndarray,
+        Tb: np.ndarray,
+        frames: tuple[np.ndarray, np.ndarray] | None,
+    ):
+        """Blade rows ``rb`` and body rows ``bs``: the hub motion in the blade's equations,
+        the blade's hub loads in the body's (and in the inflow forcing when ``frames``)."""
+        S0, S1, S2 = (hub_rotation(pb, d) @ Tb for d in (0, 1, 2))  # (m, 6, nb)
+        H = cp.blade_hub
+        H0, H1, H2 = H[:, :, :6], H[:, :, 6:12], H[:, :, 12:]
+        self.K[:, rb, bs] += H0 @ S0 + H1 @ S1 + H2 @ S2
+        self.C[:, rb, bs] += H1 @ S0 + 2.0 * H2 @ S1
+        self.M[:, rb, bs] += H2 @ S0
+        St = np.swapaxes(S0, 1, 2)  # (m, nb, 6): T^T S^T
+        HB = cp.hub_blade
+        self.K[:, bs, rb] += St @ HB[:, :, :n]
+        self.C[:, bs, rb] += St @ HB[:, :, n : 2 * n]
+        self.M[:, bs, rb] += St @ HB[:, :, 2 * n :]
+        HH = cp.hub_hub
+        A0, A1, A2 = HH[:, :, :6], HH[:, :, 6:12], HH[:, :, 12:]
+        self.K[:, bs, bs] += St @ (A0 @ S0 + A1 @ S1 + A2 @ S2)
+        self.C[:, bs, bs] += St @ (A1 @ S0 + 2.0 * A2 @ S1)
+        self.M[:, bs, bs] += St @ (A2 @ S0)
+        if frames is not None:
+            Lam, R = frames
+            self.E[:, bs] += St @ cp.hub_inflow @ Lam
+            O = R @ cp.outputs_hub
+            O0, O1 = O[:, :, :6], O[:, :, 6:12]
+            self.Fu[:, :, bs] += O0 @ S0 + O1 @ S1
+            self.Fud[:, :, bs] += O1 @ S0
+
+
+def _inflow_frames(pb: np.ndarray, ni: int) -> tuple[np.ndarray, np.ndarray]:
+    """(Lam, R) at a blade's azimuths pb: its inflow (l0, l1, l2) from the inflow states,
+    and (C_T, C_1s, C_1c) from its (FZ, MX, MY)."""
+    m = pb.size
+    # l0 = nu_0, l1 = nu_s sin + nu_c cos, l2 = nu_s cos - nu_c sin (psi_m)
+    Lam = np.zeros((m, 3, ni))
+    Lam[:, 0, 0] = 1.0
+    Lam[:, 1, 1], Lam[:, 1, 2] = np.sin(pb), np.cos(pb)
+    Lam[:, 2, 1], Lam[:, 2, 2] = np.cos(pb), -np.sin(pb)
+    # (C_T, C_1s, C_1c) from (FZ, MX, MY) of this blade
+    R = np.zeros((m, 3, 3))
+    R[:, 0, 0] = 1.0
+    R[:, 1, 1], R[:, 1, 2] = np.cos(pb), -np.sin(pb)
+    R[:, 2, 1], R[:, 2, 2] = -np.sin(pb), -np.cos(pb)
+    return Lam, R
+
+
 def _slice_coupling(cp: Any, sl: slice) -> Any:
     if cp is None:
         return None
-    import attrs
-
     return attrs.evolve(cp, **{f.name: getattr(cp, f.name)[sl] for f in attrs.fields(type(cp))})

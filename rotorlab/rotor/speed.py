@@ -29,6 +29,7 @@ import attrs
 import numpy as np
 
 from rotorlab._checks import check_positive
+from rotorlab.blade import RigidBlade, TabulatedBlade, UniformBlade
 from rotorlab.body.base import BodyModel
 from rotorlab.errors import InputError
 
@@ -37,8 +38,6 @@ __all__ = ["at_rotor_speed"]
 
 def at_rotor_speed(case: Any, body: Any, speed: float) -> tuple[Any, Any]:
     """(case, body) at the rotor speed ``speed`` times the case's (module docstring)."""
-    from rotorlab.blade import RigidBlade, TabulatedBlade, UniformBlade
-
     s = check_positive("rotor_speed", speed)
     if s == 1.0:
         return case, body

@@ -37,9 +37,11 @@ from typing import Any
 
 import attrs
 import numpy as np
+from scipy.optimize import Bounds, LinearConstraint, linear_sum_assignment, milp
 
 from rotorlab.errors import ConvergenceError
 from rotorlab.models.stability import ExponentTable, ModalExponent
+from rotorlab.periodic import damping_ratio
 
 __all__ = [
     "RotorExponent",
@@ -208,8 +210,6 @@ def _assign_groups(rotor: Any, eigenvectors: Any) -> tuple[list[dict], np.ndarra
     method); only if that splits a pair is the paired problem solved as a small integer
     program (``scipy.optimize.milp``).  Where no paired assignment exists (a group of odd
     size and no real exponent for it) the one-by-one assignment stands."""
-    from scipy.optimize import linear_sum_assignment
-
     V = np.asarray(eigenvectors, dtype=complex)
     ns = rotor.multiblade.n_second_order
     groups = _groups(rotor)
@@ -250,8 +250,6 @@ def _assign_items(
     hold their total together, each within one exponent of its own number (a coupled
     body's pitch can own its divergence, its attitude and a mode shared with the rotor
     while the roll owns one).  x[item, group] binary, row-major."""
-    from scipy.optimize import Bounds, LinearConstraint, milp
-
     n_items, n_groups = len(items), len(mult)
     if sum(mult) != sum(len(it) for it in items):
         return None
@@ -361,8 +359,6 @@ def rotor_stability(
     solver : PeriodicSolver
         For a periodic system (one that forms the monodromy).
     """
-    from rotorlab.periodic import damping_ratio
-
     if isinstance(system, np.ndarray):
         lam, V = np.linalg.eig(system)
         method, fl, period = "constant coefficients", None, None
