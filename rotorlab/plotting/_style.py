@@ -14,6 +14,7 @@ matplotlib is imported inside the functions.
 
 from __future__ import annotations
 
+import textwrap
 from typing import Any
 
 from rotorlab.plotting.stability import MARKERS, OKABE_ITO
@@ -40,10 +41,12 @@ SYMBOLS = {
     "chord": r"$c/R$",
 }
 
+#: axis labels in plain Unicode (no mathtext: its parser costs about 0.1 s on a figure's
+#: first draw, a tenth of the main job's figure)
 YLABELS = {
-    "real": r"$\zeta$ (1/rev; < 0 stable)",
-    "imag": r"$\omega$ (per rev)",
-    "damping_ratio": r"damping ratio $-\zeta/|\lambda|$",
+    "real": "\u03b6 (1/rev; < 0 stable)",
+    "imag": "\u03c9 (per rev)",
+    "damping_ratio": "damping ratio \u2212\u03b6/|\u03bb|",
 }
 
 
@@ -67,9 +70,10 @@ def group_style(gi: int) -> dict[str, Any]:
     return style
 
 
-def legend_below(fig: Any, ks: list[int], group_labels: list[str]) -> None:
+def legend_below(fig: Any, ks: list[int], group_labels: list[str]) -> int:
     """One legend below the panels: the k entries (colour and marker), then the group
-    entries (line style, in grey); nothing when there is a single entry in all."""
+    entries (line style, in grey); nothing when there is a single entry in all.  Returns
+    its number of rows (0: no legend), for :func:`place_panels`."""
     from matplotlib.lines import Line2D
 
     k_labels = [f"k = {k}" for k in ks]
@@ -79,28 +83,82 @@ def legend_below(fig: Any, ks: list[int], group_labels: list[str]) -> None:
     ]
     labels = [*k_labels, *group_labels]
     if len(labels) < 2:
-        return
+        return 0
     width = fig.get_figwidth()
     per_row = max(1, min(len(labels), int(width / 1.45)))
-    fig.legend(handles, labels, loc="outside lower center", ncol=per_row, fontsize=8,
-               frameon=False, handlelength=2.6)  # fmt: skip
+    fig.legend(handles, labels, loc="lower center", ncol=per_row, fontsize=8,
+               frameon=False, handlelength=2.6, borderaxespad=0.3)  # fmt: skip
+    return -(-len(labels) // per_row)
 
 
 def panel_grid(plt: Any, n_panels: int) -> tuple[Any, Any]:
     """The figure and axes (2 columns, squeezed off) of ``n_panels`` stability panels: 5.2 x
     2.9 in per panel, a lone panel 6.4 x 4.0 in (a journal column at 110 dpi: 704 x 440 px;
-    the paper figures were 572 x 319)."""
+    the paper figures were 572 x 319).  No layout engine: :func:`place_panels` gives the
+    fixed margins once the legend and title are known."""
     ncol = min(2, n_panels)
     nrow = -(-n_panels // ncol)
     size = (6.4, 4.0) if n_panels == 1 else (5.2 * ncol, 2.9 * nrow)
-    return plt.subplots(nrow, ncol, figsize=size, layout="constrained", squeeze=False)
+    return plt.subplots(nrow, ncol, figsize=size, squeeze=False)
 
 
-def suptitle(fig: Any, title: str | None) -> None:
-    """The figure's title, wrapped to its width (a long title was clipped at both ends)."""
-    import textwrap
+#: the panel figures' fixed margins (inches): matplotlib's constrained layout of the main
+#: job's figure (y tick labels of up to 7 characters, one line of axis label, a panel
+#: title) rounded up.  A fixed layout draws the figure once; the constrained layout
+#: measured every tick label in extra passes, 60 % of the figure's cost (issue 15).
+MARGINS = {
+    "left": 0.92,  # y tick labels and the y label
+    "right": 0.15,
+    "wspace": 0.95,  # the next column's y tick labels and y label
+    "top": 0.36,  # a panel title
+    "hspace": 0.8,  # x tick labels, x label, the next row's panel title
+    "bottom": 0.62,  # x tick labels and x label
+    "title_line": 0.27,  # per line of the figure title
+    "legend_row": 0.24,  # per row of the legend below the panels
+}
 
+
+def label_panel(ax: Any, title: str, xlabel: str, ylabel: str) -> None:
+    """A panel's title, axis labels and ticks.  The title sits at a fixed height (y = 1:
+    just above the frame, where matplotlib's automatic placement puts it when no tick label
+    is on top), which spares the measurement of every tick label at each draw; at most
+    about five ticks per axis (each tick is five artists, the largest part of a panel's
+    drawing)."""
+    from matplotlib.ticker import MaxNLocator  # start-up: matplotlib
+
+    ax.set_title(title, y=1.0)
+    ax.set(xlabel=xlabel, ylabel=ylabel)
+    ax.xaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
+    ax.yaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
+
+
+def place_panels(fig: Any, axes: Any, legend_rows: int = 0, title_lines: int = 0) -> None:
+    """Position the grid of ``axes`` with the fixed :data:`MARGINS` (inches, whatever the
+    figure's size), leaving room for ``legend_rows`` of legend below and ``title_lines`` of
+    figure title above."""
+    m = MARGINS
+    nrow, ncol = axes.shape
+    width, height = fig.get_size_inches()
+    top = m["top"] + m["title_line"] * title_lines
+    bottom = m["bottom"] + m["legend_row"] * legend_rows
+    panel_w = (width - m["left"] - m["right"] - (ncol - 1) * m["wspace"]) / ncol
+    panel_h = (height - top - bottom - (nrow - 1) * m["hspace"]) / nrow
+    fig.subplots_adjust(
+        left=m["left"] / width,
+        right=1.0 - m["right"] / width,
+        bottom=bottom / height,
+        top=1.0 - top / height,
+        wspace=m["wspace"] / panel_w,
+        hspace=m["hspace"] / panel_h,
+    )
+
+
+def suptitle(fig: Any, title: str | None) -> int:
+    """The figure's title, wrapped to its width (a long title was clipped at both ends);
+    returns its number of lines."""
     if not title:
-        return
+        return 0
     chars = max(20, int(fig.get_figwidth() * 9.5))  # ~9.5 characters per inch at 12 pt
-    fig.suptitle(textwrap.fill(title, width=chars))
+    text = textwrap.fill(title, width=chars)
+    fig.suptitle(text, y=1.0 - 0.08 / fig.get_figheight(), va="top")
+    return text.count("\n") + 1

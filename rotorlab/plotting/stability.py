@@ -13,7 +13,7 @@ OKABE_ITO = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "
 MARKERS = ("o", "s", "^", "D", "v", "x")
 #: axis labels (with units) of the usual sweep parameters
 PARAMETER_LABELS = {
-    "mu": r"advance ratio $\mu$",
+    "mu": "advance ratio \u03bc",  # Unicode, no mathtext (rotorlab.plotting._style.YLABELS)
     "C_W": r"weight coefficient $C_W$",
     "lock_number": r"Lock number $\gamma$",
     "theta_0": r"collective $\theta_0$ (rad)",
@@ -68,8 +68,10 @@ def plot_stability(
         YLABELS,
         group_style,
         k_style,
+        label_panel,
         legend_below,
         panel_grid,
+        place_panels,
         suptitle,
     )
 
@@ -85,10 +87,10 @@ def plot_stability(
                 ax.plot(x, y, ms=3.5, lw=1.1, **k_style(kk), **group_style(si))
         if part == "real":
             ax.axhline(0.0, color="0.5", lw=0.7)
-        ax.set(title=mode, xlabel=xlabel, ylabel=YLABELS[part])
+        label_panel(ax, mode, xlabel, YLABELS[part])
         ax.grid(alpha=0.3)
     for ax in axes.ravel()[len(modes) :]:
         ax.set_visible(False)
-    legend_below(fig, ks, list(labels) if len(sweeps) > 1 else [])
-    suptitle(fig, title)
+    rows = legend_below(fig, ks, list(labels) if len(sweeps) > 1 else [])
+    place_panels(fig, axes, rows, suptitle(fig, title))
     return fig

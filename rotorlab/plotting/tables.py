@@ -93,8 +93,11 @@ def plot_stability_table(
         YLABELS,
         group_style,
         k_style,
+        label_panel,
         legend_below,
         panel_grid,
+        place_panels,
+        suptitle,
     )
 
     ok, params = _split(res)
@@ -114,12 +117,12 @@ def plot_stability_table(
                 ax.plot(sel[x], sel[part], ms=3.5, lw=1.1, **k_style(kk), **group_style(gi))
         if part == "real":
             ax.axhline(0.0, color="0.5", lw=0.7)
-        ax.set(title=mode, xlabel=_xlabel(x), ylabel=YLABELS[part])
+        label_panel(ax, mode, _xlabel(x), YLABELS[part])
         ax.grid(alpha=0.3)
     for ax in axes.ravel()[len(modes) :]:
         ax.set_visible(False)
-    legend_below(fig, ks, [g for g, _ in groups if g])
-    _suptitle(fig, title)
+    rows = legend_below(fig, ks, [g for g, _ in groups if g])
+    place_panels(fig, axes, rows, suptitle(fig, title))
     return fig
 
 
