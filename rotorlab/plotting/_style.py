@@ -119,17 +119,20 @@ MARGINS = {
 
 
 def label_panel(ax: Any, title: str, xlabel: str, ylabel: str) -> None:
-    """A panel's title, axis labels and ticks.  The title sits at a fixed height (y = 1:
-    just above the frame, where matplotlib's automatic placement puts it when no tick label
-    is on top), which spares the measurement of every tick label at each draw; at most
-    about five ticks per axis (each tick is five artists, the largest part of a panel's
-    drawing)."""
+    """A panel's title, axis labels and ticks, kept inside the fixed :data:`MARGINS`: at
+    most about five ticks per axis (each tick is five artists, the largest part of a
+    panel's drawing); y tick labels of at most 7 characters (below 1e-3 the values are
+    written in units of a power of ten shown above the axis); the title at a fixed height
+    (y = 1: just above the frame, where matplotlib's automatic placement puts it when no
+    tick label is on top), which spares the measurement of every tick label at each
+    draw."""
     from matplotlib.ticker import MaxNLocator  # start-up: matplotlib
 
     ax.set_title(title, y=1.0)
     ax.set(xlabel=xlabel, ylabel=ylabel)
     ax.xaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
     ax.yaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
+    ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4))
 
 
 def place_panels(fig: Any, axes: Any, legend_rows: int = 0, title_lines: int = 0) -> None:
