@@ -10,7 +10,8 @@ model) is an attrs class whose fields are its options; :func:`rotorlab.option` d
 (its check, range, documentation and case-file form; ``docs/plugins.md``).
 """
 
-from rotorlab._fields import option
+from typing import Any
+
 from rotorlab.errors import (
     ConvergenceError,
     InputError,
@@ -32,3 +33,14 @@ __all__ = [
     "__version__",
     "option",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    """``rotorlab.option``, imported on first use: rotorlab._fields imports numpy, and the
+    ``rotorlab`` command's start-up (``rotorlab --help``) needs none (issue 15)."""
+    if name == "option":
+        from rotorlab._fields import option  # start-up: numpy, through rotorlab._fields
+
+        globals()["option"] = option
+        return option
+    raise AttributeError(f"module 'rotorlab' has no attribute {name!r}")

@@ -9,14 +9,18 @@ reported in one line naming what failed, with exit status 2.
 from __future__ import annotations
 
 import argparse
+import ast
+import gc
 import importlib
 import os
 import re
 import sys
 import warnings
 from collections.abc import Sequence
+from pathlib import Path
 
 from rotorlab import __version__
+from rotorlab._threads import limited_blas
 from rotorlab.errors import RotorlabError, RotorlabWarning
 
 #: sub-command name -> module implementing it
@@ -34,8 +38,14 @@ SUBCOMMANDS: dict[str, str] = {
 }
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The full argument parser (imports every sub-command module)."""
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The argument parser, complete for the sub-command ``command`` (None: every
+    sub-command, as the documentation's reference uses it).
+
+    Only ``command``'s module is imported and given its options: the others are listed
+    with the first line of their module docstring, read from the source file, so that
+    ``rotorlab --help`` imports neither numpy nor the physics (issue 15: under 0.3 s).
+    """
     parser = argparse.ArgumentParser(
         prog="rotorlab",
         description="Rotor blade aeroelastic stability and response in forward flight.",
@@ -43,8 +53,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"rotorlab {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name, module_name in SUBCOMMANDS.items():
-        module = importlib.import_module(module_name)
-        text = plain_text(module.__doc__ or "")
+        if command is None or name == command:
+            module = importlib.import_module(module_name)
+            text = plain_text(module.__doc__ or "")
+        else:
+            module, text = None, plain_text(_docstring(module_name))
         doc = text.splitlines()
         p = sub.add_parser(
             name,
@@ -52,9 +65,27 @@ def build_parser() -> argparse.ArgumentParser:
             description=text,
             formatter_class=argparse.RawDescriptionHelpFormatter,
         )
-        module.add_arguments(p)
-        p.set_defaults(_run=module.run)
+        if module is not None:
+            module.add_arguments(p)
+            p.set_defaults(_run=module.run)
     return parser
+
+
+def _docstring(module_name: str) -> str:
+    """The docstring of a sub-command's module, read from its source without importing it
+    (the sub-commands' modules sit next to this one and begin with their docstring; only
+    that literal is evaluated, not the whole module parsed)."""
+    text = Path(__file__).with_name(module_name.rsplit(".", 1)[-1] + ".py").read_text("utf-8")
+    quote = text[:3]
+    if quote not in ('"""', "'''"):
+        return ""
+    return ast.literal_eval(text[: text.index(quote, 3) + 3])
+
+
+def _command(argv: Sequence[str]) -> str | None:
+    """The sub-command named on the command line (the first word that is not an option:
+    the top level takes no option with a value), or None."""
+    return next((a for a in argv if not a.startswith("-")), None)
 
 
 _ROLE = re.compile(r":[a-z]+:`~?([^`<]*?)(?:\s*<[^>]*>)?`")
@@ -93,8 +124,21 @@ def _note(command: str):
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the ``rotorlab`` command; returns the exit status."""
-    parser = build_parser()
+    """Run the ``rotorlab`` command (``argv``: its arguments; None: this process is the
+    command, ``sys.argv``); returns the exit status."""
+    if argv is None:
+        status = _main(sys.argv[1:])
+        # the process ends next: the interpreter's final garbage collections would walk
+        # every object the command made (~0.1-0.3 s after a sweep and its figure); frozen
+        # objects are left to the operating system (not done for an in-process call, whose
+        # caller lives on)
+        gc.freeze()
+        return status
+    return _main(list(argv))
+
+
+def _main(argv: list[str]) -> int:
+    parser = build_parser(_command(argv) or "")
     args = parser.parse_args(argv)
     try:
         with warnings.catch_warnings():
@@ -102,8 +146,6 @@ def main(argv: Sequence[str] | None = None) -> int:
             # note line on stderr
             warnings.simplefilter("always", RotorlabWarning)
             warnings.showwarning = _note(args.command)
-            from rotorlab._threads import limited_blas
-
             with limited_blas():  # every sub-command: one BLAS thread (rotorlab._threads)
                 status = int(args._run(args) or 0)
             sys.stdout.flush()  # a closed pipe shows here, inside the handler below

@@ -1,0 +1,62 @@
+"""Start-up of the ``rotorlab`` command (issue 15: ``rotorlab --help`` under 0.3 s, nothing
+heavy imported before it is needed).  Checked by what is imported, not by a timing: the
+top-level help lists every sub-command without importing its module (the help lines are
+read from the modules' sources), and the text is the one the modules' docstrings give."""
+
+from __future__ import annotations
+
+import importlib
+import subprocess
+import sys
+
+import pytest
+
+from rotorlab.cli.main import SUBCOMMANDS, _docstring, build_parser
+
+HEAVY = ("numpy", "scipy", "pandas", "matplotlib", "pint", "attrs")
+
+
+def _imported_by(code: str) -> list[str]:
+    """The heavy top-level packages a fresh interpreter has imported after ``code``."""
+    probe = f"import sys\n{code}\nprint(','.join(m for m in {HEAVY!r} if m in sys.modules))\n"
+    out = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, check=True
+    ).stdout.strip()
+    return [m for m in out.split(",") if m]
+
+
+def test_top_level_help_imports_nothing_heavy():
+    code = (
+        "from rotorlab.cli.main import main\n"
+        "import contextlib, io\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    try:\n"
+        "        main(['--help'])\n"
+        "    except SystemExit:\n"
+        "        pass\n"
+    )
+    assert _imported_by(code) == []
+    assert _imported_by("import rotorlab") == []
+
+
+def test_rotorlab_option_is_there_on_first_use():
+    """``rotorlab.option`` (imported lazily by ``rotorlab/__init__.py``) is the one in
+    ``rotorlab._fields``, by attribute and by ``from rotorlab import option``."""
+    import rotorlab
+    from rotorlab import _fields, option
+
+    assert rotorlab.option is _fields.option is option
+    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
+        rotorlab.nothing  # noqa: B018
+
+
+@pytest.mark.parametrize("module_name", sorted(SUBCOMMANDS.values()))
+def test_help_lines_read_from_source_are_the_module_docstrings(module_name):
+    assert _docstring(module_name) == importlib.import_module(module_name).__doc__
+
+
+def test_the_top_level_help_is_the_same_with_every_subcommand_built():
+    lazy = build_parser("").format_help()
+    assert lazy == build_parser().format_help()
+    for name in SUBCOMMANDS:
+        assert build_parser(name).format_help() == lazy
