@@ -13,6 +13,7 @@ from typing import Any
 
 import attrs
 import numpy as np
+from scipy.optimize import brentq
 
 from rotorlab.errors import ConvergenceError, InputError, RotorlabError
 
@@ -102,6 +103,16 @@ def stability_boundary(
     ConvergenceError
         When a point inside a bracket fails (trim, quasilinearization), with the value.
     """
+    values, zetas = _scan(analysis, mode, k, parameter, interval, scan, zetas, fixed)
+    return [
+        _boundary(analysis, mode, k, parameter, bracket, xtol, fixed)
+        for bracket in sign_changes(values, zetas)
+    ]
+
+
+def _scan(analysis, mode, k, parameter, interval, scan, zetas, fixed):
+    """(values, zetas) of :func:`stability_boundary`'s scan: the values given (or 9 across
+    ``interval``) and their real parts (given, or computed; NaN where a point fails)."""
     if scan is None:
         if interval is None:
             raise InputError("stability_boundary needs an interval (lo, hi) or scan values")
@@ -119,60 +130,57 @@ def stability_boundary(
                 known.append(_zeta(analysis, mode, k, parameter, v, fixed))
             except RotorlabError:
                 known.append(np.nan)
-        zetas = np.asarray(known)
-    else:
-        zetas = np.asarray(zetas, dtype=float)
-        if zetas.shape != values.shape:
-            raise InputError(
-                f"zetas must give one real part per scan value ({values.size}), got shape "
-                f"{zetas.shape}",
-                parameter="zetas",
-            )
-    out: list[StabilityBoundary] = []
-    for lo, hi, a, b, direction in sign_changes(values, zetas):
-        count = [0]
-
-        def f(v: float, count: list[int] = count) -> float:
-            count[0] += 1
-            try:
-                return _zeta(analysis, mode, k, parameter, v, fixed)
-            except RotorlabError as exc:
-                raise ConvergenceError(
-                    f"stability_boundary: the point {parameter} = {v:.6g} failed: {exc}",
-                    value=v,
-                ) from exc
-
-        if a == 0.0:
-            root = lo
-        elif b == 0.0:
-            root = hi
-        else:
-            # imported here: scipy.optimize costs ~0.3-1 s at start-up, and every
-            # `rotorlab` command imports this module (issue 15)
-            from scipy.optimize import brentq
-
-            try:
-                root = brentq(f, lo, hi, xtol=xtol)
-            except ValueError:  # the given zetas and the analysis disagree in sign
-                raise ConvergenceError(
-                    f"stability_boundary: {mode!r} (k = {k}) has real parts {a:g} and {b:g} "
-                    f"at {parameter} = {lo:g} and {hi:g} as given, but the analysis does not "
-                    "change sign there (another labelling of the modes?)",
-                    mode=mode,
-                    bracket=(lo, hi),
-                ) from None
-        out.append(
-            StabilityBoundary(
-                mode=mode,
-                k=k,
-                parameter=parameter,
-                value=float(root),
-                bracket=(lo, hi),
-                direction=direction,
-                evaluations=count[0],
-            )
+        return values, np.asarray(known)
+    zetas = np.asarray(zetas, dtype=float)
+    if zetas.shape != values.shape:
+        raise InputError(
+            f"zetas must give one real part per scan value ({values.size}), got shape "
+            f"{zetas.shape}",
+            parameter="zetas",
         )
-    return out
+    return values, zetas
+
+
+def _boundary(analysis, mode, k, parameter, bracket, xtol, fixed) -> StabilityBoundary:
+    """The root of the real part inside one sign-changing ``bracket`` of
+    :func:`sign_changes` (Brent's method)."""
+    lo, hi, a, b, direction = bracket
+    count = [0]
+
+    def f(v: float) -> float:
+        count[0] += 1
+        try:
+            return _zeta(analysis, mode, k, parameter, v, fixed)
+        except RotorlabError as exc:
+            raise ConvergenceError(
+                f"stability_boundary: the point {parameter} = {v:.6g} failed: {exc}",
+                value=v,
+            ) from exc
+
+    if a == 0.0:
+        root = lo
+    elif b == 0.0:
+        root = hi
+    else:
+        try:
+            root = brentq(f, lo, hi, xtol=xtol)
+        except ValueError:  # the given zetas and the analysis disagree in sign
+            raise ConvergenceError(
+                f"stability_boundary: {mode!r} (k = {k}) has real parts {a:g} and {b:g} "
+                f"at {parameter} = {lo:g} and {hi:g} as given, but the analysis does not "
+                "change sign there (another labelling of the modes?)",
+                mode=mode,
+                bracket=(lo, hi),
+            ) from None
+    return StabilityBoundary(
+        mode=mode,
+        k=k,
+        parameter=parameter,
+        value=float(root),
+        bracket=(lo, hi),
+        direction=direction,
+        evaluations=count[0],
+    )
 
 
 def sign_changes(values: Any, zetas: Any) -> list[tuple[float, float, float, float, str]]:

@@ -27,6 +27,7 @@ from rotorlab._threads import with_limited_blas
 from rotorlab.aero.pitch import PitchSchedule
 from rotorlab.analysis.quasilinearization import quasilinearize
 from rotorlab.analysis.settings import AnalysisSettings
+from rotorlab.analysis.sweep import stability_sweep
 from rotorlab.errors import ConvergenceError, InputError, RotorlabError
 from rotorlab.models import floquet_stability, get_model
 from rotorlab.models.operating import OperatingPoint
@@ -76,7 +77,7 @@ class AnalysisResult:
 
     def to_dataframe(self) -> Any:
         """The tidy table of :meth:`rows` as a pandas DataFrame."""
-        import pandas as pd
+        import pandas as pd  # start-up: pandas (~1 s to import) only for a DataFrame
 
         return pd.DataFrame(self.rows())
 
@@ -115,6 +116,8 @@ class AnalysisResult:
         """The modal response of the equilibrium's iterates against psi (one panel per
         family; default k = 0 and the last: the converged one, or y^(k_max - 1) of a sweep's
         point, see ``Analysis(converge=...)``)."""
+        # start-up: the figure side (matplotlib) only when a figure is drawn; the physics
+        # reaches rotorlab.plotting (outside the layers) only from plot() methods
         from rotorlab.plotting.response import plot_response
 
         return plot_response(self, **kwargs)
@@ -372,8 +375,6 @@ class Analysis:
     @with_limited_blas
     def sweep(self, parameter: str, values: Any, **options: Any) -> Any:
         """:func:`rotorlab.analysis.stability_sweep` of this analysis over ``values``."""
-        from rotorlab.analysis.sweep import stability_sweep
-
         return stability_sweep(self, parameter, values, **options)
 
     def _equilibrium(self, model: Any, kmax: int, converge: bool = True) -> Any:

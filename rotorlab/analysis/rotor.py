@@ -39,7 +39,14 @@ from typing import Any
 import attrs
 import numpy as np
 
+from rotorlab._checks import check_int
+from rotorlab.analysis.pipeline import Analysis, _plain
+from rotorlab.analysis.sweep import stability_sweep
 from rotorlab.errors import InputError
+from rotorlab.registry import get_registry
+from rotorlab.rotor import Rotor, rotor_stability
+from rotorlab.rotor.speed import at_rotor_speed
+from rotorlab.trim import solve_trim
 
 __all__ = ["RotorAnalysis", "RotorAnalysisResult"]
 
@@ -94,7 +101,7 @@ class RotorAnalysisResult:
         return out
 
     def to_dataframe(self) -> Any:
-        import pandas as pd
+        import pandas as pd  # start-up: pandas (~1 s to import) only for a DataFrame
 
         return pd.DataFrame(self.rows())
 
@@ -150,8 +157,6 @@ class RotorAnalysis:
         blade_changes: Sequence[dict] | None = None,
         **options: Any,
     ) -> None:
-        from rotorlab.analysis.pipeline import Analysis
-
         if options.get("perfect_matching"):
             raise InputError(
                 "perfect matching is not available for a rotor analysis (the trim is the "
@@ -185,8 +190,6 @@ class RotorAnalysis:
         (:class:`~rotorlab.analysis.AnalysisSettings`: trim, model, solver, k ...) and the
         rotor's parts: the door a case file and the command line go through
         (:meth:`rotorlab.cases.CaseFile.analysis`)."""
-        from rotorlab.analysis.pipeline import Analysis
-
         out = cls.__new__(cls)
         out._setup(
             Analysis.from_settings(case, settings),
@@ -210,9 +213,6 @@ class RotorAnalysis:
         inflow_dynamics_options: dict | None,
         blade_changes: Sequence[dict] | None,
     ) -> None:
-        from rotorlab._checks import check_int
-        from rotorlab.registry import get_registry
-
         if getattr(getattr(analysis, "settings", None), "perfect_matching", False):
             raise InputError(
                 "perfect matching is not available for a rotor analysis (the trim is the "
@@ -255,8 +255,6 @@ class RotorAnalysis:
 
     def _case(self, overrides: dict[str, Any]) -> tuple[Any, Any]:
         """The point's case and body (``rotor_speed`` applied)."""
-        from rotorlab.rotor.speed import at_rotor_speed
-
         over = dict(overrides)
         speed = over.pop("rotor_speed", None)
         case = self.analysis.case_for(**over)
@@ -267,9 +265,6 @@ class RotorAnalysis:
 
     def build(self, **overrides: Any) -> tuple[Any, Any, tuple[Any, ...]]:
         """The trim, the rotor and the distinct blade models of one point."""
-        from rotorlab.rotor import Rotor
-        from rotorlab.trim import solve_trim
-
         a = self.analysis
         case, body = self._case(overrides)
         tr = solve_trim(case, a.settings.trim)
@@ -296,9 +291,6 @@ class RotorAnalysis:
     def run(self, **overrides: Any) -> RotorAnalysisResult:
         """One point (``overrides``: flat case parameters, ``rotor_speed``, the blade
         analysis's target frequencies)."""
-        from rotorlab.analysis.pipeline import _plain
-        from rotorlab.rotor import rotor_stability
-
         a = self.analysis
         tr, rotor, models = self.build(**overrides)
         kmax = max(self.k)
@@ -326,8 +318,6 @@ class RotorAnalysis:
 
     def sweep(self, parameter: str, values: Any, **options: Any) -> Any:
         """:func:`rotorlab.analysis.stability_sweep` of rotor points over ``values``."""
-        from rotorlab.analysis.sweep import stability_sweep
-
         return stability_sweep(self, parameter, values, **options)
 
 

@@ -9,6 +9,7 @@ The trim's settings are a :class:`~rotorlab.trim.TrimSettings` inside it.
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 import attrs
@@ -250,8 +251,6 @@ class AnalysisSettings:
             except InputError:
                 lost["modes"] = self.modes
         if lost:
-            import warnings
-
             listed = ", ".join(f"{k} = {v!r}" for k, v in lost.items())
             warnings.warn(
                 OptionsNotCarried(

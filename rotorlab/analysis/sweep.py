@@ -14,6 +14,7 @@ from typing import Any
 
 import attrs
 import numpy as np
+from scipy.optimize import linear_sum_assignment
 
 from rotorlab._threads import with_limited_blas
 from rotorlab.errors import RotorlabError
@@ -37,8 +38,6 @@ def track_modes(results: Sequence[Any]) -> list[dict[str, str]]:
     follows its best match.  Returns, per point, a map from the point's own label to the
     tracked label.  The first point keeps its labels.
     """
-    from scipy.optimize import linear_sum_assignment
-
     maps: list[dict[str, str]] = []
     prev = None
     for res in results:
@@ -110,7 +109,7 @@ class StabilitySweep:
         return out
 
     def to_dataframe(self) -> Any:
-        import pandas as pd
+        import pandas as pd  # start-up: pandas (~1 s to import) only for a DataFrame
 
         return pd.DataFrame(self.rows())
 
@@ -130,7 +129,7 @@ class StabilitySweep:
 
     def plot(self, **kwargs: Any) -> Any:
         """Real parts against the parameter, one panel per mode, one line per k."""
-        from rotorlab.plotting.stability import plot_stability
+        from rotorlab.plotting.stability import plot_stability  # start-up: see Analysis.plot
 
         return plot_stability(self, **kwargs)
 

@@ -21,11 +21,14 @@ import attrs
 import numpy as np
 
 from rotorlab._checks import check_options
+from rotorlab._fields import option_fields
 from rotorlab._threads import with_limited_blas
 from rotorlab.aero.geometry import SpanGeometry
 from rotorlab.aero.pitch import PitchSchedule
 from rotorlab.errors import InputError, SingularPeriodicSystemError, TrimError
 from rotorlab.parameters import RotorCase, override_names
+from rotorlab.periodic import PeriodicResponse
+from rotorlab.periodic.response import spline_interpolant
 from rotorlab.registry import plugin_getter
 from rotorlab.trim.base import TrimContext, TrimProcedure
 from rotorlab.trim.model import TrimModel
@@ -78,8 +81,6 @@ def route_options(
         A name two parts take (give it in that part's ``*_options``), or one that is
         neither a case parameter nor an option of a part (with the close matches).
     """
-    from rotorlab._fields import option_fields
-
     names = override_names(case)
     accepted = {p: list(option_fields(getattr(settings, p))) for p in PART_GROUPS}
     case_values: dict[str, Any] = {}
@@ -128,8 +129,6 @@ def _harmonics_from(resp: Any, n_harmonics: int) -> FlapHarmonics:
 
 def _superposed_response(model: TrimModel, u: np.ndarray) -> Any:
     """The 2-state response (g, g') for controls ``u`` from the unit responses."""
-    from rotorlab.periodic import PeriodicResponse
-
     resp = model.unit_response
     k = u.size
     P = np.zeros((2 * k, 2))
@@ -153,8 +152,6 @@ def _superposed_response(model: TrimModel, u: np.ndarray) -> Any:
 def _collocation_response(model: TrimModel, loads: Any) -> Any:
     """(g, g') of the nonlinear flap solve on its collocation grid, with the trigonometric
     interpolant through the nodes."""
-    from rotorlab.periodic import PeriodicResponse
-
     psi = model.psi.copy()
     q = np.column_stack([loads.g, loads.g_dot])
     n = psi.size
@@ -181,9 +178,6 @@ def _collocation_response(model: TrimModel, loads: Any) -> Any:
 
 def _prescribed_tip_response(model: TrimModel) -> Any:
     """(w_tip, w_tip') of a prescribed motion on the load grid, periodic spline."""
-    from rotorlab.periodic import PeriodicResponse
-    from rotorlab.periodic.response import spline_interpolant
-
     q = np.column_stack([model.g_fixed, model.g_dot_fixed])
     return PeriodicResponse(
         psi=model.psi.copy(),
@@ -434,6 +428,9 @@ def trim(
         The trim did not converge or is degenerate; ``.diagnostics`` has the residuals, the
         last iterate, the worst equation and the iterations.
     """
+    # Length: the keyword door's signature (27 lines: every TrimSettings field and part
+    # option is a keyword) and its numpydoc docstring (88 lines); the code below is 34
+    # lines -- build the settings, route the overrides to their owners, solve_trim.
     base = check_case(case).with_parts(
         blade=blade,
         blade_options=check_options("blade_options", blade_options),
@@ -500,6 +497,8 @@ class TrimSweep:
     def plot(self, *others: TrimSweep, **kwargs: Any) -> Any:
         """Figs. 4-5 style figure of this sweep (and ``others``), see
         :func:`rotorlab.plotting.trim.plot_trim_sweep`."""
+        # start-up: the figure side (matplotlib) only when a figure is drawn; the physics
+        # reaches rotorlab.plotting (outside the layers) only from plot() methods
         from rotorlab.plotting.trim import plot_trim_sweep
 
         return plot_trim_sweep([self, *others], **kwargs)

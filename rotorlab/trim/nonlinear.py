@@ -134,18 +134,7 @@ def solve_flap_collocation(
             dg = -np.linalg.solve(J, r)
         except np.linalg.LinAlgError:
             break
-        norm0 = float(np.linalg.norm(r))
-        t = 1.0
-        while True:
-            trial = residual(g + t * dg)
-            if (
-                np.all(np.isfinite(trial[0]))
-                and np.linalg.norm(trial[0]) <= (1.0 - 1e-4 * t) * norm0 + 1e-300
-            ):
-                break
-            if t < 1.0 / 256.0:
-                break
-            t *= 0.5
+        t, trial = _backtrack(residual, g, dg, float(np.linalg.norm(r)))
         g = g + t * dg
         r, gd, Q, scale = trial
         step_size = float(np.max(np.abs(t * dg)))
@@ -161,3 +150,21 @@ def solve_flap_collocation(
         iterations=len(history) - 1,
         history=history,
     )
+
+
+def _backtrack(residual: Callable, g: np.ndarray, dg: np.ndarray, norm0: float):
+    """The step fraction t (1, 1/2, ... down to 1/512) of the Newton correction ``dg`` at
+    which ||r|| decreases sufficiently (Armijo, 1e-4), or the last tried, and ``residual``
+    there."""
+    t = 1.0
+    while True:
+        trial = residual(g + t * dg)
+        if (
+            np.all(np.isfinite(trial[0]))
+            and np.linalg.norm(trial[0]) <= (1.0 - 1e-4 * t) * norm0 + 1e-300
+        ):
+            break
+        if t < 1.0 / 256.0:
+            break
+        t *= 0.5
+    return t, trial

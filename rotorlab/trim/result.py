@@ -264,7 +264,7 @@ class TrimResult:
 
     def quantities(self) -> dict[str, Any]:
         """The scalar fields as pint quantities (angles in degrees), for display."""
-        from rotorlab.units import Q_
+        from rotorlab.units import Q_  # start-up: pint (~0.7 s to import) only for display
 
         out = {}
         for name, unit in FIELD_UNITS.items():

@@ -24,6 +24,7 @@ from rotorlab._fields import option
 from rotorlab.errors import InputError
 from rotorlab.periodic import DEFAULT_SOLVER
 from rotorlab.registry import carry_part, get_registry
+from rotorlab.trim.modes import FlapMode, RigidFlapMode
 
 __all__ = ["PART_GROUPS", "TrimSettings"]
 
@@ -58,8 +59,6 @@ def _part_field(part: str, doc: str) -> Any:
 def _flap_mode(value: Any) -> Any:
     if value is None:
         return None
-    from rotorlab.trim.modes import FlapMode
-
     if not isinstance(value, FlapMode):
         raise InputError(
             "flap_mode must be a rotorlab.trim.FlapMode (e.g. RigidFlapMode(frequency=1.15)) "
@@ -231,16 +230,12 @@ class TrimSettings:
         if "rigid_flap" in kw:
             if "flap_mode" in kw:
                 raise InputError("give flap_mode or rigid_flap, not both", parameter="rigid_flap")
-            from rotorlab.trim.modes import RigidFlapMode
-
             kw["flap_mode"] = RigidFlapMode(frequency=kw.pop("rigid_flap"))
         return attrs.evolve(settings, **kw) if kw else settings
 
     @property
     def rigid_flap(self) -> float | None:
         """The frequency of a rigid flap mode (``RigidFlapMode``), else None."""
-        from rotorlab.trim.modes import RigidFlapMode
-
         mode = self.flap_mode
         return float(mode.frequency) if isinstance(mode, RigidFlapMode) else None
 
