@@ -1,9 +1,11 @@
 """Benchmark: issue 15's targets, measured side by side in one run.
 
 Run ``python benchmarks/issue15_bench.py`` (``--repeat N``, ``--json``, ``--quick`` skips
-the command-line rows, ``--big`` adds the 201-point memory row).  It prints the machine's
-load (``os.getloadavg``) before and after: on a loaded machine the wall-clock rows are
-upper bounds, the CPU rows (``time.process_time``, one BLAS thread) much less affected.
+the command-line rows, ``--big`` adds the 201-point memory row, ``--workers-only`` runs only
+the 1- vs 2-worker rows, ``--dask-map`` adds the 1000-point map on a LocalCluster).  It
+prints the machine's load (``os.getloadavg``) before and after: on a loaded machine the
+wall-clock rows are upper bounds, the CPU rows (``time.process_time``, one BLAS thread)
+much less affected.
 
 Rows:
 
@@ -19,8 +21,16 @@ Rows:
 * ``rotorlab --help`` wall time in a fresh process (target < 0.3 s);
 * the README's main job ``rotorlab sweep --out DIR`` (9 points, table and figure) wall time
   including start-up (target < 3 s on an idle machine);
-* ``rotorlab sweep --mu 0:0.4:0.02 --no-plot`` with 1 and 2 workers, the ratio of their
-  sweep times as the command reports them (target >= 1.7 on 2 idle cores).
+* ``rotorlab sweep --mu 0:0.4:0.02 --no-plot`` with 1 and 2 workers, run in turn
+  (1, 2, 1, 2, ...): the medians of the sweep times the command reports (0.1 s
+  resolution), of the same sweep through ``run_sweep`` in a fresh process (ms; what the
+  command times) and of the whole command's wall time, and their ratios (target >= 1.7
+  on 2 idle cores);
+* with ``--dask-map``: a 1000-point two-parameter map (mu = 0:0.39:0.01 x C_W =
+  0.004:0.0064:0.0001, k = 0, 1, 2) on a ``distributed.LocalCluster`` of 1 and 2 worker
+  processes (one thread each; the workers warmed by a 2-point sweep first): points per
+  second, and the per-point overhead (workers x wall - the points' own compute time, as a
+  share of the compute).  Run it under ``nice``.
 """
 
 from __future__ import annotations
@@ -76,14 +86,105 @@ def sweep_seconds(text: str) -> float:
     return float(found[-1])
 
 
+_SWEEP_21 = ["sweep", "--mu", "0:0.4:0.02", "--no-plot", "--no-progress"]
+
+_RUN_SWEEP = """
+import sys, time
+from rotorlab.runner import run_sweep
+t = time.perf_counter()
+run_sweep("soft-inplane", {"mu": "0:0.4:0.02"}, out=sys.argv[1], workers=int(sys.argv[2]),
+          overwrite=True, progress=False)
+print(time.perf_counter() - t)
+"""
+
+
+def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[str, float]:
+    """The 21-point sweep with 1 and 2 local workers, in turn: medians and ratios."""
+    reported: dict[int, list[float]] = {1: [], 2: []}
+    api: dict[int, list[float]] = {1: [], 2: []}
+    whole: dict[int, list[float]] = {1: [], 2: []}
+    for _ in range(repeat):
+        for w in (1, 2):
+            cmd = [exe, *_SWEEP_21, "--workers", str(w), "--out", f"{tmp}/w{w}", "--overwrite"]
+            t = time.perf_counter()
+            proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
+            whole[w].append(time.perf_counter() - t)
+            reported[w].append(sweep_seconds(proc.stdout + proc.stderr))
+            cmd = [sys.executable, "-c", _RUN_SWEEP, f"{tmp}/a{w}", str(w)]
+            proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
+            api[w].append(float(proc.stdout.split()[-1]))
+    rows = {}
+    for w in (1, 2):
+        rows[f"21-point CLI sweep, {w} worker(s) [s, as reported]"] = float(np.median(reported[w]))
+    rows["2 workers / 1 worker speed-up"] = float(np.median(reported[1]) / np.median(reported[2]))
+    for w in (1, 2):
+        rows[f"21-point run_sweep in a fresh process, {w} worker(s) [s]"] = float(np.median(api[w]))
+    pairs = np.array(api[1]) / np.array(api[2])
+    rows["2 workers / 1 worker speed-up, run_sweep (median of pairs)"] = float(np.median(pairs))
+    for w in (1, 2):
+        rows[f"21-point CLI sweep, {w} worker(s) [s wall, whole command]"] = float(
+            np.median(whole[w])
+        )
+    rows["2 workers / 1 worker speed-up, whole command"] = float(
+        np.median(whole[1]) / np.median(whole[2])
+    )
+    return rows
+
+
+def dask_map_rows(tmp: str) -> dict[str, float]:
+    """The 1000-point two-parameter map on a LocalCluster of 1 and 2 worker processes."""
+    import distributed
+
+    from rotorlab.runner import run_sweep
+
+    grid = {
+        "mu": [round(0.01 * i, 2) for i in range(40)],
+        "C_W": [round(0.004 + 0.0001 * i, 4) for i in range(25)],
+    }
+    rows = {}
+    for w in (1, 2):
+        with distributed.LocalCluster(
+            n_workers=w,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=":0",
+        ) as cluster:
+            address = cluster.scheduler_address
+            with distributed.Client(address) as client:
+                client.wait_for_workers(w, timeout=60)
+            warm = {"mu": [0.1, 0.2]}
+            run_sweep("soft-inplane", warm, scheduler=address, progress=False)
+            t = time.perf_counter()
+            res = run_sweep("soft-inplane", grid, scheduler=address, out=f"{tmp}/map{w}",
+                            progress=False)  # fmt: skip
+            wall = time.perf_counter() - t
+        assert len(res.records) == 1000 and not len(res.failures), res.failures
+        compute = sum(r["elapsed"] for r in res.records)
+        rows[f"1000-point map, LocalCluster, {w} worker(s) [points/s]"] = 1000 / wall
+        rows[f"1000-point map, {w} worker(s): per-point overhead [% of compute]"] = (
+            100.0 * (w * wall - compute) / compute
+        )
+        rows[f"1000-point map, {w} worker(s): compute per point [ms]"] = compute  # s/1000 pts
+    rows["1000-point map: throughput 2 workers / 1"] = (
+        rows["1000-point map, LocalCluster, 2 worker(s) [points/s]"]
+        / rows["1000-point map, LocalCluster, 1 worker(s) [points/s]"]
+    )
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--quick", action="store_true", help="skip the command-line rows")
     parser.add_argument("--big", action="store_true", help="add the 201-point memory row")
+    parser.add_argument("--workers-only", action="store_true", help="only the worker rows")
+    parser.add_argument("--dask-map", action="store_true", help="add the 1000-point Dask map")
     args = parser.parse_args()
     load_before = os.getloadavg()
+    if args.workers_only:
+        return report(args, load_before, *scaling_rows(args))
 
     from scipy.integrate import solve_ivp
 
@@ -168,19 +269,30 @@ def main() -> None:
             cmd = [exe, "sweep", "--out", f"{tmp}/main", "--overwrite", "--no-progress"]
             rows[key] = wall_best(cmd, args.repeat, env)[0]
             targets[key] = ("<", 3.0)
-            times = {}
-            for w in (1, 2):
-                cmd = [exe, "sweep", "--mu", "0:0.4:0.02", "--no-plot", "--no-progress"]
-                cmd += ["--workers", str(w), "--out", f"{tmp}/w{w}", "--overwrite"]
-                best = float("inf")
-                for _ in range(args.repeat):
-                    best = min(best, sweep_seconds(wall_best(cmd, 1, env)[1]))
-                times[w] = best
-                rows[f"21-point CLI sweep, {w} worker(s) [s, as reported]"] = best
-            key = "2 workers / 1 worker speed-up"
-            rows[key] = times[1] / times[2]
-            targets[key] = (">=", 1.7)
+        more, more_targets = scaling_rows(args)
+        rows.update(more)
+        targets.update(more_targets)
+    report(args, load_before, rows, targets)
 
+
+def scaling_rows(args: argparse.Namespace) -> tuple[dict[str, float], dict[str, tuple]]:
+    """Issue 15 item 4: the worker rows, and with ``--dask-map`` the Dask map's."""
+    exe = shutil.which("rotorlab")
+    if exe is None:
+        raise SystemExit("the rotorlab command is not on PATH (activate the venv)")
+    env = dict(os.environ)
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.pop(var, None)  # the command limits its own threads (issue 15 item 2)
+    with tempfile.TemporaryDirectory() as tmp:
+        rows = worker_rows(exe, env, tmp, args.repeat)
+        if args.dask_map:
+            rows.update(dask_map_rows(tmp))
+    targets: dict[str, tuple] = {"2 workers / 1 worker speed-up": (">=", 1.7)}
+    return rows, targets
+
+
+def report(args: argparse.Namespace, load_before: tuple, rows: dict, targets: dict) -> None:
+    """Print the rows (or their JSON) with the load before and after."""
     load_after = os.getloadavg()
     if args.json:
         out = {"load": [load_before, load_after], "rows": rows, "python": sys.version}

@@ -247,29 +247,56 @@ class _PointAnalysis:
 
 
 def _git_revision() -> dict[str, Any] | None:
-    """HEAD of the git checkout rotorlab runs from (and whether it has changes), if any."""
-    here = Path(__file__).resolve().parent
+    """HEAD of the git checkout rotorlab runs from (and whether it has changes), if any
+    (the two git commands run at once)."""
+    here = str(Path(__file__).resolve().parent)
+    commands = (["rev-parse", "HEAD"], ["status", "--porcelain", "--untracked-files=no"])
     try:
-        rev = subprocess.run(
-            ["git", "-C", str(here), "rev-parse", "HEAD"],
-            capture_output=True, text=True, timeout=5, check=True,
-        ).stdout.strip()  # fmt: skip
-        dirty = subprocess.run(
-            ["git", "-C", str(here), "status", "--porcelain", "--untracked-files=no"],
-            capture_output=True, text=True, timeout=5, check=True,
-        ).stdout.strip()  # fmt: skip
-    except (OSError, subprocess.SubprocessError):
+        procs = [
+            subprocess.Popen(
+                ["git", "-C", here, *args],
+                stdout=subprocess.PIPE,
+                stderr=subprocess.DEVNULL,
+                text=True,
+            )
+            for args in commands
+        ]
+    except OSError:
         return None
-    return {"revision": rev, "modified": bool(dirty)} if rev else None
+    answers = []
+    for proc in procs:
+        try:
+            out, _ = proc.communicate(timeout=5)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.communicate()
+            out = None
+        answers.append(out if proc.returncode == 0 else None)
+    rev, dirty = answers
+    if rev is None or dirty is None:
+        return None
+    rev = rev.strip()
+    return {"revision": rev, "modified": bool(dirty.strip())} if rev else None
 
 
 def _plugins() -> dict[str, dict[str, str]]:
-    """Every registered part: group -> name -> "object (distribution version)"."""
+    """Every registered part: group -> name -> "object (distribution version)" (one scan
+    of the installed distributions' entry points; each distribution's metadata read once)."""
+    eps = entry_points()
+    origins: dict[str, str] = {}
     out: dict[str, dict[str, str]] = {}
     for group in registries():
-        for ep in entry_points(group=group):
+        for ep in eps.select(group=group):
             dist = getattr(ep, "dist", None)
-            origin = f"{dist.metadata['Name']} {dist.version}" if dist is not None else "?"
+            key = str(getattr(dist, "_path", "")) or None
+            if dist is None:
+                origin = "?"
+            elif key is not None and key in origins:
+                origin = origins[key]
+            else:
+                origin = f"{dist.metadata['Name']} {dist.version}"
+                if key is not None:
+                    origins[key] = origin
             out.setdefault(group, {})[ep.name] = f"{ep.value} ({origin})"
     return {g: dict(sorted(v.items())) for g, v in sorted(out.items())}
 

@@ -220,9 +220,10 @@ def _execute(
     started = time.time()
     stopped: str | None = None
     runs: list[dict[str, Any]] = []
+    prov = _Provenance(cf, command)
     try:
         bar = (len(points), progress and not complete)
-        _compute(todo, mode, n_workers, scheduler, lock, out_path, records, bar)
+        _compute(todo, mode, n_workers, scheduler, lock, out_path, records, bar, prov)
     except SweepInterrupted as exc:
         stopped = signal.Signals(exc.signum).name
         raise
@@ -261,7 +262,7 @@ def _execute(
             except (FolderError, SweepDataError):
                 if stopped is None:
                     raise
-    return _results_of(cf, records, runs, command, out_path)
+    return _results_of(cf, records, prov.result(runs), out_path)
 
 
 def _executor(
@@ -290,9 +291,11 @@ def _compute(
     out_path: Path | None,
     records: dict[int, dict],
     bar: tuple[int, bool],
+    prov: _Provenance,
 ) -> None:
     """The points of ``todo`` on their executor, each written to the folder (if any) and
-    put in ``records`` as it finishes; the executor's workers end whatever ends this."""
+    put in ``records`` as it finishes; the executor's workers end whatever ends this.
+    While workers elsewhere compute, this process makes the provenance (``prov``)."""
     progress = None
     pool: Any = None
     try:
@@ -305,6 +308,8 @@ def _compute(
         else:
             stream = _serial(todo)
         progress = _progress_bar(bar[0], len(records), bar[1])
+        if pool is not None and todo:
+            prov.start()  # after the fork: the workers compute, this process waits
         for rec in stream:
             if out_path is not None:
                 write_atomic(point_path(out_path, rec["index"]), json.dumps(rec))
@@ -325,17 +330,45 @@ def _compute(
             progress.close()
 
 
+class _Provenance:
+    """A sweep's provenance (:func:`rotorlab.results.provenance`: the plugin scan, the
+    versions, the git revision) and the import of pandas for its table: about 0.4 s of
+    CPU.  Made in a thread of this process while worker processes or a cluster compute
+    the points (:meth:`start`), else when the points are done (:meth:`result`)."""
+
+    def __init__(self, cf: Any, command: list[str] | None) -> None:
+        self.cf, self.command = cf, command
+        self.thread: threading.Thread | None = None
+        self.value: dict[str, Any] | None = None
+
+    def start(self) -> None:
+        def make() -> None:
+            try:
+                _results._pandas()
+                self.value = _results.provenance(self.cf, command=self.command)
+            except Exception:  # noqa: BLE001 - result() makes it again and raises there
+                self.value = None
+
+        self.thread = threading.Thread(target=make, name="rotorlab-provenance", daemon=True)
+        self.thread.start()
+
+    def result(self, runs: list[dict[str, Any]]) -> dict[str, Any]:
+        """The provenance, with the folder's log of ``runs``."""
+        if self.thread is not None:
+            self.thread.join()
+        prov = self.value
+        if prov is None:
+            prov = _results.provenance(self.cf, command=self.command)
+        prov["runs"] = list(runs)
+        return prov
+
+
 def _results_of(
-    cf: Any,
-    records: dict[int, dict],
-    runs: list[dict[str, Any]],
-    command: list[str] | None,
-    out_path: Path | None,
+    cf: Any, records: dict[int, dict], prov: dict[str, Any], out_path: Path | None
 ) -> Any:
     """The :class:`rotorlab.results.Results` of the finished points (saved to the folder,
-    if any): the tidy table with tracked mode labels, and the provenance."""
+    if any): the tidy table with tracked mode labels, and the provenance ``prov``."""
     ordered = [records[i] for i in sorted(records)]
-    prov = _results.provenance(cf, runs=runs, command=command)
     if cf.sweep.kind == "stability":
         ordered = copy.deepcopy(ordered)  # the point files keep the points' own labels
         prov["mode_tracking"] = {
