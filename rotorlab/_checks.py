@@ -7,6 +7,8 @@ the value and what was expected.
 from __future__ import annotations
 
 import math
+import tomllib
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -89,8 +91,6 @@ def check_options(name: str, value: Any) -> dict[str, Any]:
     """Return ``value`` (a mapping of option name -> value, or None for none) as a new
     dict; anything else is an :class:`InputError` naming ``name`` (``dict(3)`` and
     ``dict("x")`` were a raw ``TypeError`` / ``ValueError``)."""
-    from collections.abc import Mapping
-
     if value is None:
         return {}
     if not isinstance(value, Mapping) or not all(isinstance(k, str) for k in value):
@@ -121,8 +121,6 @@ def bounded_toml(text: str, source: str = "<string>") -> dict[str, Any]:
         Not valid TOML (with the parser's line and column), nested too deeply, an integer
         out of range (with its key path).
     """
-    import tomllib
-
     if not isinstance(text, str):
         raise InputError(f"{source}: expected TOML text, got {type(text).__name__}")
     try:

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import functools
 import os
+import sys
 import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -86,10 +87,10 @@ def _get_controller() -> Any:
     libraries loaded when it was made (numpy's OpenBLAS, later scipy's own), so it is made
     again when modules have been imported since (a cheap test: the number of modules)."""
     global _controller
-    import sys
-
     if _controller is None or (_controller and _controller[1] != len(sys.modules)):
         try:
+            # start-up: `rotorlab --help` imports this module; threadpoolctl only when a
+            # limit is applied
             from threadpoolctl import ThreadpoolController
         except ImportError:  # pragma: no cover - threadpoolctl is a dependency
             _controller = False
@@ -110,8 +111,6 @@ def limit_process() -> int | None:
     1), for programs rotorlab owns: the ``rotorlab`` command and the sweep workers.
     Idempotent; returns the limit (None: none set).  :func:`limited_blas` then has nothing
     to do, except for large dense problems, which get the process's original threads."""
-    import sys
-
     n = blas_thread_limit()
     if n is None:
         return None

@@ -27,12 +27,14 @@ trim and the equations of motion depend on this module only.
 from __future__ import annotations
 
 import difflib
+import os
 from typing import Any
 
 import attrs
 
 from rotorlab._fields import evolve_options, option, option_fields, spec_of
 from rotorlab.errors import InputError
+from rotorlab.registry import carry_part, get_registry
 
 __all__ = [
     "FlightCondition",
@@ -191,15 +193,11 @@ class FlightCondition:
 
 
 def _default_aerodynamics() -> Any:
-    from rotorlab.registry import get_registry
-
     return get_registry("rotorlab.aerodynamics").resolve("quasi-steady")
 
 
 def _check_part(group: str, what: str):
     def check(_inst: Any, _att: Any, value: Any) -> None:
-        from rotorlab.registry import get_registry
-
         reg = get_registry(group)
         base = reg.interface
         if not isinstance(value, base):
@@ -216,17 +214,11 @@ def _check_part(group: str, what: str):
 def _resolve_part(group: str, current: Any, spec: Any, options: dict[str, Any]) -> Any:
     """``spec`` (name, class, instance, or None: the current part) with ``options``, by the
     carry-options rule (:func:`rotorlab.registry.carry_part`)."""
-    from rotorlab.registry import carry_part, get_registry
-
     return carry_part(get_registry(group), current, spec, options)
 
 
 def _resolve_blade(current: Any, spec: Any, options: dict[str, Any]) -> Any:
-    import os
-
     if isinstance(spec, str | os.PathLike) and str(spec).lower().endswith(".csv"):
-        from rotorlab.registry import get_registry
-
         return get_registry("rotorlab.blades").get("tabulated").from_csv(spec, **options)
     return _resolve_part("rotorlab.blades", current, spec, options)
 
@@ -247,7 +239,7 @@ def _with_unit(owner: Any, key: str, value: Any) -> Any:
     quantity = isinstance(value, str) or (hasattr(value, "to") and hasattr(value, "units"))
     if unit is None or not quantity:
         return value
-    # pint is imported with rotorlab.units only when a value has a unit (start-up time)
+    # start-up: pint (~0.7 s) is imported with rotorlab.units only when a value has a unit
     from rotorlab.units import magnitude
 
     return magnitude(value, key, unit)

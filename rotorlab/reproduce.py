@@ -12,11 +12,20 @@ paper's stated findings beside these figures.
 
 from __future__ import annotations
 
+import csv
+import difflib
 import functools
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from rotorlab.analysis import Analysis
+from rotorlab.cases import get_case
+from rotorlab.errors import InputError
+from rotorlab.plotting.response import plot_response
+from rotorlab.plotting.stability import plot_stability
 
 __all__ = ["FIGURES", "compute", "figure", "mu_grid"]
 
@@ -32,9 +41,6 @@ def mu_grid(fast: bool) -> list[float]:
 
 @functools.lru_cache(maxsize=32)
 def _sweep(case: str, procedure: str, model: str, damping: bool, fast: bool) -> Any:
-    from rotorlab.analysis import Analysis
-    from rotorlab.cases import get_case
-
     kw: dict[str, Any] = dict(MOMENT) if procedure == "moment" else {}
     if damping:
         kw["damping_lag"] = _PAPER_DAMPING
@@ -44,9 +50,6 @@ def _sweep(case: str, procedure: str, model: str, damping: bool, fast: bool) -> 
 
 @functools.lru_cache(maxsize=8)
 def _point(case: str, mu: float) -> Any:
-    from rotorlab.analysis import Analysis
-    from rotorlab.cases import get_case
-
     return Analysis(get_case(case), procedure="propulsive", k=(0, 1, 2)).run(mu=mu)
 
 
@@ -125,10 +128,6 @@ _TITLES = {
 def compute(name: str, fast: bool = False) -> tuple[Any, list[dict[str, Any]]]:
     """The figure ``name`` and its data rows (tidy: one row per curve point)."""
     if name not in FIGURES:
-        import difflib
-
-        from rotorlab.errors import InputError
-
         close = difflib.get_close_matches(name, list(FIGURES), n=2)
         hint = f"; did you mean {' or '.join(map(repr, close))}?" if close else ""
         raise InputError(f"unknown figure {name!r}{hint} Figures: fig6 ... fig26, all")
@@ -137,8 +136,6 @@ def compute(name: str, fast: bool = False) -> tuple[Any, list[dict[str, Any]]]:
     rows: list[dict[str, Any]] = []
     if kind == "response":
         res = _point("soft-inplane", spec["mu"])
-        from rotorlab.plotting.response import plot_response
-
         iterates = res.equilibrium.iterates
         drawn = (0, 2 if len(iterates) > 2 else -1)
         fig = plot_response(res, iterates=drawn, states=spec["states"], title=f"{name}: {title}")
@@ -153,8 +150,6 @@ def compute(name: str, fast: bool = False) -> tuple[Any, list[dict[str, Any]]]:
                     for p, v in zip(psi, y[:, j], strict=True)
                 ]
         return fig, rows
-    from rotorlab.plotting.stability import plot_stability
-
     if kind == "damping":
         sws = [
             _sweep(spec["case"], "propulsive", "cflt", False, fast),
@@ -193,10 +188,7 @@ def reproduce_all(
     out: Any, fast: bool = False, fmt: str = "png", progress: Callable[[str], None] | None = None
 ) -> list[str]:
     """Every figure into directory ``out`` (``figN.<fmt>`` and ``figN.csv``)."""
-    import csv
-    from pathlib import Path
-
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # start-up: matplotlib (~0.5 s) only to save figures
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)

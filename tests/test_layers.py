@@ -7,6 +7,8 @@ enforced")."""
 from __future__ import annotations
 
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -40,3 +42,24 @@ def test_the_documented_layers_are_the_contract():
         if line.strip().startswith("rotorlab")
     ]
     assert documented == layers
+
+
+def test_importing_the_layers_defers_the_heavy_modules():
+    """The function-local imports that stay defer a heavy module (docs/architecture.md,
+    "Function-local imports"): importing the case layer imports no scipy (the physics
+    comes with the first case built), and importing every layer up to the workbench imports
+    neither pint, pandas, matplotlib, dask nor sympy (each only where it is used)."""
+    probe = (
+        "import sys\n"
+        "import rotorlab.cases\n"
+        "print(','.join(m for m in ('scipy',) if m in sys.modules))\n"
+        "import rotorlab.reproduce, rotorlab.analysis, rotorlab.rotor, rotorlab.parameters\n"
+        "print(','.join(m for m in ('pint', 'pandas', 'matplotlib', 'dask', 'sympy')"
+        " if m in sys.modules))\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, check=True
+    ).stdout
+    cases, layers = out.splitlines()
+    assert cases == "", f"import rotorlab.cases imported {cases}"
+    assert layers == "", f"importing the layers imported {layers}"

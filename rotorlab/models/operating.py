@@ -3,11 +3,14 @@ a trim (for parameter studies at fixed controls and for tests with closed-form a
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import attrs
 
 from rotorlab._checks import check_range, check_scalar
+from rotorlab.aero.pitch import PitchSchedule
+from rotorlab.inflow.base import InflowState
 
 __all__ = ["OperatingPoint"]
 
@@ -53,9 +56,6 @@ class OperatingPoint:
         C_T: float = 0.0,
     ) -> OperatingPoint:
         """An operating point from plain numbers (angles in rad)."""
-        from rotorlab.aero.pitch import PitchSchedule
-        from rotorlab.inflow.base import InflowState
-
         mu = check_range("mu", mu, 0.0, 1.0)
         pitch = PitchSchedule(
             theta_0=check_range("theta_0", theta_0, -1.0, 1.0),
@@ -63,8 +63,6 @@ class OperatingPoint:
             theta_1s=check_range("theta_1s", theta_1s, -1.0, 1.0),
             higher_harmonic=higher_harmonic,
         )
-        import math
-
         lambda_0 = check_scalar("lambda_0", lambda_0)
         alpha_R = check_scalar("alpha_R", alpha_R)
         state = InflowState(

@@ -22,9 +22,11 @@ from typing import Any
 
 import attrs
 import numpy as np
+from scipy.optimize import linear_sum_assignment
 
 from rotorlab._threads import with_limited_blas
 from rotorlab.errors import ConvergenceError
+from rotorlab.periodic.floquet import damping_ratio, resolve_frequencies
 
 __all__ = [
     "ExponentTable",
@@ -60,8 +62,6 @@ def structural_columns(
     when ``period`` T is given (the exponents' frequencies are defined only modulo 2 pi / T)
     and between the eigenvalues themselves otherwise; those assigned to the structure's
     references are returned (sorted indices)."""
-    from scipy.optimize import linear_sum_assignment
-
     n2 = 2 * model.n_dof
     Ass, Asr, Ars, Arr = A0[:n2, :n2], A0[:n2, n2:], A0[n2:, :n2], A0[n2:, n2:]
     structure = np.linalg.eigvals(Ass - Asr @ np.linalg.solve(Arr, Ars))
@@ -76,8 +76,6 @@ def structural_columns(
 
 def label_exponents(model: Any, eigenvectors: np.ndarray) -> np.ndarray:
     """Index of the modal coordinate of each exponent (columns of ``eigenvectors``)."""
-    from scipy.optimize import linear_sum_assignment
-
     frac = _energies(model, np.asarray(eigenvectors))  # (n_dof, 2 n_dof)
     n = model.n_dof
     cost = -np.concatenate([frac, frac], axis=0).T  # exponents x (each coordinate twice)
@@ -233,15 +231,13 @@ def floquet_stability(model: Any, system: Any, solver: Any, *, k: int = 0) -> St
         A0 = np.mean(system.A_grid(psi), axis=0)
         cols = structural_columns(model, lam, A0, period=fl.period)
         rest = np.setdiff1d(index, cols)
-        from rotorlab.periodic.floquet import damping_ratio as _zr
-
         aero = [
             ModalExponent(
                 mode="aero",
                 k=int(k),
                 real=float(lam[i].real),
                 imag=float(lam[i].imag),
-                damping_ratio=float(_zr(lam[i])),
+                damping_ratio=float(damping_ratio(lam[i])),
                 energy_fraction=float("nan"),
                 index=int(i),
             )
@@ -253,8 +249,6 @@ def floquet_stability(model: Any, system: Any, solver: Any, *, k: int = 0) -> St
     frac = _energies(model, V)
     avg = _averaged_frequencies(model, system, labels)
     hint = np.where(np.isfinite(avg[labels]), avg[labels], model.modal_frequencies[labels])
-    from rotorlab.periodic.floquet import damping_ratio, resolve_frequencies
-
     omega = resolve_frequencies(lam, fl.period, hint=hint)
     zr = damping_ratio(lam.real + 1j * omega)
     out = []
