@@ -224,6 +224,67 @@ def _fsync_folder(folder: Path) -> None:
         os.close(fd)
 
 
+def write_atomic_many(files: list[tuple[Path, str]], renamed: list | None = None) -> None:
+    """:func:`write_atomic` for several text files of one folder at once: every file is
+    written to its temporary file and fsynced, then all are renamed and the folder is
+    fsynced once.  A kill at any moment leaves, for each file, nothing or the whole new
+    file (a file gets its name only after its content is on disk), as
+    :func:`write_atomic` does; a group saves the folder's fsync per file (and the journal
+    commits that the files' fsyncs share).
+
+    Each file, once in place under its name, is appended to ``renamed`` (if given).
+
+    Raises
+    ------
+    FolderError
+        A file cannot be written (full disk, read-only file system, permissions): no
+        temporary file is left; the files renamed before it are in place.
+    """
+    if not files:
+        return
+    pending: list[tuple[Path, Path]] = []  # (temporary file, its name), not yet renamed
+    current = Path(files[0][0])  # the file being written, fsynced or renamed
+    with critical():
+        try:
+            handles = []
+            try:
+                for path, content in files:
+                    current = Path(path)
+                    tmp = current.with_name(f".{current.name}.{os.getpid()}.tmp")
+                    pending.append((tmp, current))
+                    fh = open(tmp, "wb")  # noqa: SIM115 - closed below, after its fsync
+                    handles.append(fh)
+                    fh.write(content.encode("utf-8"))
+                    fh.flush()
+                for fh, (_, name) in zip(handles, pending, strict=True):
+                    current = name  # named by the error if this fsync fails
+                    os.fsync(fh.fileno())
+            finally:
+                for fh in handles:
+                    fh.close()
+            while pending:
+                tmp, current = pending[0]
+                os.replace(tmp, current)
+                pending.pop(0)
+                if renamed is not None:
+                    renamed.append(current)
+        except OSError as exc:
+            _remove(tmp for tmp, _ in pending)
+            raise os_failure(f"cannot write {str(current)!r}", current, exc) from None
+        except BaseException:
+            _remove(tmp for tmp, _ in pending)
+            raise
+        _fsync_folder(current.parent)
+
+
+def _remove(paths: Any) -> None:
+    for p in paths:
+        try:
+            p.unlink(missing_ok=True)
+        except OSError:  # pragma: no cover - the folder itself went away
+            pass
+
+
 def remove_stale_temporaries(out: str | os.PathLike) -> list[Path]:
     """Remove the temporary files of :func:`write_atomic` left in the folder ``out`` and
     its ``points/`` by a process that was killed while writing (call it holding the

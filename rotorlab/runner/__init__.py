@@ -10,13 +10,13 @@ and :func:`rotorlab.analysis.quasilinearize` of the point's case; nothing here a
 
 With an output folder, every finished point is written at once as its own JSON file
 (``points/00012.json``: written to a temporary file, flushed to disk, then renamed, so a
-killed sweep leaves whole files only), and the tidy table and its provenance sidecar
-(:mod:`rotorlab.results`) are assembled from those files.  ``resume=True`` skips the points
-whose files exist, so an interrupted sweep (Ctrl-C, a killed process, a lost cluster)
-loses no finished point and redoes none.  A point that fails (trim not converged, no
-periodic solution, quasilinearization diverged, bad input for that value) is recorded with
-its error and the sweep goes on.  Mode labels are tracked along the first swept parameter
-(:mod:`rotorlab.runner.tracking`).
+killed sweep leaves whole files only; by a thread of the sweep, which computes on), and
+the tidy table and its provenance sidecar (:mod:`rotorlab.results`) are assembled from
+those files.  ``resume=True`` skips the points whose files exist, so an interrupted
+sweep (Ctrl-C, a killed process, a lost cluster) loses no finished point and redoes none.
+A point that fails (trim not converged, no periodic solution, quasilinearization
+diverged, bad input for that value) is recorded with its error and the sweep goes on.
+Mode labels are tracked along the first swept parameter (:mod:`rotorlab.runner.tracking`).
 
 The package, by concern (each module's names are re-exported here where public):
 

@@ -2,8 +2,8 @@
 and its log of runs.
 
 With an output folder, every finished point is written at once as its own JSON file
-(``points/00012.json``, :func:`rotorlab._folder.write_atomic`: a killed sweep leaves
-whole files only), and the tidy table and its provenance sidecar (:mod:`rotorlab.results`)
+(``points/00012.json``, by a :class:`PointWriter`: a killed sweep leaves whole files
+only), and the tidy table and its provenance sidecar (:mod:`rotorlab.results`)
 are assembled from those files.  ``resume=True`` skips the points whose files exist, so an
 interrupted sweep (Ctrl-C, a killed process, a lost cluster) loses no finished point and
 redoes none.  The low-level I/O (atomic writes, the lock, reading point files) is
@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import json
 import os
+import queue
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -24,16 +26,18 @@ from rotorlab._folder import (
     POINTS_FOLDER,
     SIDE_FILES,
     os_failure,
+    point_path,
     read_plan,
     remove_stale_temporaries,
     write_atomic,
+    write_atomic_many,
 )
 from rotorlab._folder import read_points as _read_points
 from rotorlab.cases import dumps
 from rotorlab.errors import InputError, SweepDataError
 from rotorlab.runner.plan import note
 
-__all__ = ["read_points"]
+__all__ = ["PointWriter", "read_points"]
 
 
 def read_points(out: str | os.PathLike) -> dict[int, dict[str, Any]]:
@@ -194,3 +198,78 @@ def log_run(out: Path, run: dict[str, Any]) -> list[dict[str, Any]]:
     plan.setdefault("runs", []).append(run)
     write_atomic(out / PLAN, json.dumps(plan, indent=1))
     return plan["runs"]
+
+
+#: most point files one group of :class:`PointWriter` writes (and fsyncs) at once
+WRITE_GROUP = 64
+
+
+class PointWriter:
+    """Writes the finished points' files in a thread of the sweep's process, so that the
+    sweep goes on computing (or collecting) while the disk syncs.
+
+    Each point file is written as :func:`rotorlab._folder.write_atomic` writes one
+    (temporary file, fsync, rename: never a partial file under its name), in order; the
+    points that finished while the disk was busy are written as one group with one fsync
+    of the folder (:func:`rotorlab._folder.write_atomic_many`).  :meth:`close` returns once
+    every point handed to :meth:`put` is on disk.  After a failure (a full disk) nothing
+    more is written, the points not written are taken out of ``records`` (the sweep then
+    reports the points saved) and the error is raised by the next :meth:`put` or by
+    :meth:`close`.
+    """
+
+    def __init__(self, out: Path, records: dict[int, dict]) -> None:
+        self.out, self.records = out, records
+        self.queue: queue.SimpleQueue = queue.SimpleQueue()
+        self.unwritten: list[int] = []
+        self.error: BaseException | None = None
+        self.thread = threading.Thread(target=self._run, name="rotorlab-points", daemon=True)
+        self.thread.start()
+
+    def put(self, rec: dict[str, Any]) -> None:
+        """Write ``rec``'s point file (soon); raises the error of an earlier write."""
+        self._check()
+        self.queue.put(rec)
+
+    def close(self, check: bool = True) -> None:
+        """Wait until every point put is written (or left out after a failure); raise the
+        failure, if any, when ``check``."""
+        self.queue.put(None)
+        self.thread.join()
+        if check:
+            self._check()
+        else:
+            self._forget()
+
+    def _check(self) -> None:
+        if self.error is not None:
+            self._forget()
+            raise self.error
+
+    def _forget(self) -> None:
+        for index in self.unwritten:
+            self.records.pop(index, None)
+
+    def _run(self) -> None:
+        done = False
+        while not done:
+            group = [self.queue.get()]
+            while len(group) < WRITE_GROUP:
+                try:
+                    group.append(self.queue.get_nowait())
+                except queue.Empty:
+                    break
+            done = group[-1] is None
+            recs = [r for r in group if r is not None]
+            if not recs:
+                continue
+            if self.error is not None:  # nothing more is written after a failure
+                self.unwritten.extend(r["index"] for r in recs)
+                continue
+            renamed: list[Path] = []
+            try:
+                files = [(point_path(self.out, r["index"]), json.dumps(r)) for r in recs]
+                write_atomic_many(files, renamed)
+            except BaseException as exc:  # noqa: BLE001 - raised in the sweep's thread
+                self.unwritten.extend(r["index"] for r in recs[len(renamed) :])
+                self.error = exc

@@ -11,7 +11,6 @@ and raise :class:`SweepInterrupted`; every run (or resume) is logged in the fold
 from __future__ import annotations
 
 import copy
-import json
 import os
 import signal
 import sys
@@ -24,10 +23,10 @@ from typing import Any
 
 from rotorlab import results as _results
 from rotorlab._checks import check_int
-from rotorlab._folder import PLAN, FolderLock, defer_or_run, point_path, write_atomic
+from rotorlab._folder import PLAN, FolderLock, defer_or_run
 from rotorlab.errors import ClusterError, FolderError, InputError, SweepDataError
 from rotorlab.runner.cluster import _DaskPool, _scheduler_address
-from rotorlab.runner.folder import log_run, make_folder, prepare_folder
+from rotorlab.runner.folder import PointWriter, log_run, make_folder, prepare_folder
 from rotorlab.runner.local import _LocalPool, _serial, available_cpus
 from rotorlab.runner.plan import note, plan_sweep
 from rotorlab.runner.tracking import track_records
@@ -53,9 +52,10 @@ _SIGNALS = tuple(
 @contextmanager
 def _signals_interrupt() -> Iterator[None]:
     """SIGINT, SIGTERM and SIGHUP raise :class:`SweepInterrupted` in the sweep (in the
-    main thread only: elsewhere Python cannot install handlers), deferred past a point
-    file being written (:func:`rotorlab._folder.critical`); the previous handlers are
-    restored afterwards."""
+    main thread only: elsewhere Python cannot install handlers), deferred past a file
+    being written in that thread (:func:`rotorlab._folder.critical`; the point files are
+    written by another thread, which the sweep lets finish before it stops); the previous
+    handlers are restored afterwards."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
@@ -293,11 +293,14 @@ def _compute(
     bar: tuple[int, bool],
     prov: _Provenance,
 ) -> None:
-    """The points of ``todo`` on their executor, each written to the folder (if any) and
-    put in ``records`` as it finishes; the executor's workers end whatever ends this.
-    While workers elsewhere compute, this process makes the provenance (``prov``)."""
+    """The points of ``todo`` on their executor, each put in ``records`` and written to
+    the folder (if any: by a :class:`~rotorlab.runner.folder.PointWriter`) as it
+    finishes; the executor's workers end, and the finished points reach the disk, whatever
+    ends this.  While workers elsewhere compute, this process makes the provenance
+    (``prov``)."""
     progress = None
     pool: Any = None
+    writer = None
     try:
         if mode == "dask":
             pool = _DaskPool(todo, scheduler)
@@ -310,9 +313,11 @@ def _compute(
         progress = _progress_bar(bar[0], len(records), bar[1])
         if pool is not None and todo:
             prov.start()  # after the fork: the workers compute, this process waits
+        if out_path is not None and todo:
+            writer = PointWriter(out_path, records)  # threads after the fork, too
         for rec in stream:
-            if out_path is not None:
-                write_atomic(point_path(out_path, rec["index"]), json.dumps(rec))
+            if writer is not None:
+                writer.put(rec)  # raises the failure of an earlier point's file
             records[rec["index"]] = rec
             if progress is not None:
                 progress.update(1)
@@ -320,12 +325,17 @@ def _compute(
                     progress.set_postfix_str(
                         f"{sum(r['status'] != 'ok' for r in records.values())} failed"
                     )
+        if writer is not None:
+            writer.close()  # every point on disk (or the error of the one that is not)
+            writer = None
         if pool is not None:
             pool.close()
             pool = None
     finally:
         if pool is not None:
             pool.stop()
+        if writer is not None:
+            writer.close(check=False)  # the finished points reach the disk
         if progress is not None:
             progress.close()
 
