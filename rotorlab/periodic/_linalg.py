@@ -78,7 +78,7 @@ def _spectral_step(system: Any, h: float, psi_extra: Any, samples: int) -> tuple
 MAX_STEPS = 100_000
 
 
-def balanced_step_norm(matrices: np.ndarray) -> float:
+def balanced_step_norm(matrices: np.ndarray, *, within: float | None = None) -> float:
     """An upper bound of ``max_k rho(X_k)`` for a stack ``X (N, n, n)``: the 1-norm of
     ``D^-1 M D`` with ``M = max_k |X_k|`` entrywise, which bounds every
     ``||D^-1 X_k D||_1`` (similar matrices share their eigenvalues, and every induced norm
@@ -86,15 +86,16 @@ def balanced_step_norm(matrices: np.ndarray) -> float:
 
     ``D`` balances ``M`` (LAPACK ``gebal`` through :func:`scipy.linalg.matrix_balance`,
     scaling only: powers of 2, so the scaled entries are exact); a non-finite stack gives
-    ``inf``.
+    ``inf``.  With ``within``, the balancing of the last stack of the same size is tried
+    first (any positive diagonal ``D`` gives a valid bound, and the systems a point's
+    solvers check one after another are alike): its bound is returned when it is within
+    ``within``, else ``M`` is balanced afresh.
 
     References
     ----------
     Parlett, B. N. and Reinsch, C., "Balancing a matrix for calculation of eigenvalues and
     eigenvectors", Numerische Mathematik 13, 1969, 293-304.
     """
-    from scipy.linalg import matrix_balance
-
     X = np.asarray(matrices, dtype=float)
     if X.ndim != 3:
         return math.inf
@@ -103,7 +104,26 @@ def balanced_step_norm(matrices: np.ndarray) -> float:
     M = np.maximum(X.max(axis=0), -X.min(axis=0))
     if not np.all(np.isfinite(M)):
         return math.inf
+    if within is not None:
+        last = _LAST_BALANCE.get(M.shape[0])
+        if last is not None:
+            bound = _scaled_norm(M, last)
+            if bound <= within:
+                return bound
+    # start-up: scipy.linalg (~0.1 s) is not imported with rotorlab.periodic
+    from scipy.linalg import matrix_balance
+
     _, (d, _perm) = matrix_balance(M, permute=False, separate=True)
+    _LAST_BALANCE[M.shape[0]] = d
+    return _scaled_norm(M, d)
+
+
+#: The last balancing vector of each matrix size (:func:`balanced_step_norm`'s first try).
+_LAST_BALANCE: dict[int, np.ndarray] = {}
+
+
+def _scaled_norm(M: np.ndarray, d: np.ndarray) -> float:
+    """||D^-1 M D||_1 for D = diag(d)."""
     ratio = d[None, :] / d[:, None]  # (D^-1 M D)_ij = M_ij d_j / d_i
     return float((M * ratio).sum(axis=0).max())
 
@@ -156,7 +176,7 @@ def check_step(
     if norm_step <= limit:
         return float(norm_step)
     if matrices is not None:
-        balanced = balanced_step_norm(matrices)
+        balanced = balanced_step_norm(matrices, within=limit)
         if balanced <= limit:
             return balanced
     h = system.period / steps

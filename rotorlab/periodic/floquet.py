@@ -169,22 +169,18 @@ def resolve_frequencies(
         target = cf[np.argmax(np.abs(V), axis=0)]
     else:
         return principal
-    out = principal.copy()
-    for k in range(n):
-        h = abs(target[k])
-        if not np.isfinite(h):
-            continue
-        cands = []
-        for sgn in (1.0, -1.0):
-            j = np.round((sgn * h - principal[k]) / Om)
-            for jj in (j - 1, j, j + 1):
-                cand = principal[k] + jj * Om
-                cands.append((abs(cand - sgn * h), abs(cand), cand))
-        dmin = min(c[0] for c in cands)
-        # a tie (to rounding) goes to the smaller |omega|
-        near = [c for c in cands if c[0] <= dmin + 1e-9 * Om]
-        out[k] = min(near, key=lambda c: c[1])[2]
-    return out
+    # every exponent's six candidates at once, (n, sign, j - 1 / j / j + 1) in the order of
+    # the rule (+h first): the nearest to +-h, a tie (to rounding) to the smaller |omega|
+    h = np.abs(target)
+    signed = np.array([1.0, -1.0])[None, :] * h[:, None]  # (n, 2)
+    j = np.round((signed - principal[:, None]) / Om)
+    jj = j[:, :, None] + np.array([-1.0, 0.0, 1.0])  # (n, 2, 3)
+    cand = (principal[:, None, None] + jj * Om).reshape(n, 6)
+    dist = np.abs(cand - np.repeat(signed, 3, axis=1))
+    near = dist <= dist.min(axis=1, keepdims=True) + 1e-9 * Om
+    pick = np.argmin(np.where(near, np.abs(cand), np.inf), axis=1)
+    chosen = cand[np.arange(n), pick]
+    return np.where(np.isfinite(h), chosen, principal)
 
 
 def match_multipliers(a: Any, b: Any) -> np.ndarray:
