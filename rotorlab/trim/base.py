@@ -167,6 +167,13 @@ class TrimProcedure(ABC):
         """Refuse degenerate problems before iterating (default: nothing)."""
         return None
 
+    def load_arguments(self, ctx: TrimContext, z: np.ndarray) -> tuple | None:
+        """The arguments ``(theta_0, theta_1c, theta_1s, alpha_R, lambda_0)`` with which
+        :meth:`evaluate` calls ``ctx.model.loads`` for the unknowns ``z``, or None (the
+        default: not known).  When given, the finite-difference Jacobian's columns are
+        computed in one vectorised pass (:meth:`TrimModel.prefetch_loads`)."""
+        return None
+
     def validity(self, ctx: TrimContext, controls: dict, loads: RotorLoads) -> list[str]:
         """Why a converged solution lies outside the trim model's range of validity
         (empty when it is inside): pitch beyond ``pitch_limit`` (the small-angle,
@@ -200,12 +207,24 @@ class TrimProcedure(ABC):
         times each unknown's scale: ``n`` evaluations, accurate to ~1e-6 relative (the
         residuals' curvature times the step), ample for the Newton direction; the solution
         is set by the residuals alone."""
-        cols = []
+        steps, points = [], []
         for i in range(z.size):
             h = self.fd_step * xs[i]
             zp = z.copy()
             zp[i] += h
-            cols.append((self.evaluate(ctx, zp)[0] - r) / h)
+            steps.append(h)
+            points.append(zp)
+        arguments = [self.load_arguments(ctx, zp) for zp in points]
+        batched = all(a is not None for a in arguments)
+        if batched:  # the loads of every column in one pass, served to evaluate()
+            ctx.model.prefetch_loads(arguments)
+        try:
+            cols = [
+                (self.evaluate(ctx, zp)[0] - r) / h for zp, h in zip(points, steps, strict=True)
+            ]
+        finally:
+            if batched:
+                ctx.model.prefetch_loads([])
         return np.column_stack(cols)
 
     def _fail(self, message: str, ctx, z, r, it, **extra) -> TrimError:

@@ -33,7 +33,14 @@ from typing import Any
 import attrs
 import numpy as np
 
-from rotorlab.aero.base import Aerodynamics, BladeMotion, ProbeCache, SectionFlow
+from rotorlab._checks import check_int, check_scalar
+from rotorlab.aero.base import (
+    Aerodynamics,
+    BladeMotion,
+    ProbeCache,
+    SectionFlow,
+    trim_section_flow,
+)
 from rotorlab.aero.geometry import SpanGeometry
 from rotorlab.aero.pitch import PitchSchedule
 from rotorlab.aero.quadrature import SpanQuadrature, span_quadrature
@@ -233,8 +240,6 @@ class TrimModel:
         self.n_blades = int(n_blades)
         self.lock_number = float(lock_number)
         self.pitch_fixed = pitch_fixed if pitch_fixed is not None else PitchSchedule()
-        from rotorlab._checks import check_int
-
         self.n_psi = check_int("n_psi", n_psi, minimum=3, maximum=4096)  # as trim()
         self.span_points = tuple(
             check_int("span_points", n, minimum=1, maximum=4096) for n in span_points
@@ -248,6 +253,8 @@ class TrimModel:
         if self.affine and motion is None:
             check_affine_lift(aero)
         self.flap_diagnostics: dict[str, Any] = {}
+        # loads computed ahead, in one batch, for the calls about to come (prefetch_loads)
+        self._prefetched: dict[tuple, RotorLoads] = {}
         self._g_start: np.ndarray | None = None
         # flap coefficients: on the solver's response grid, and the last other grid
         self._coef_grid: tuple[np.ndarray, tuple] | None = None
@@ -334,9 +341,12 @@ class TrimModel:
         int eta p_z dx = sum_k u_k F[:, k] - C g' - K g, returns (F (m, 7), C (m,), K (m,)).
         Computed from the sectional loads by their affinity in the inputs and the motion:
         p_z = p_0 + a_theta theta + a_rate theta_dot + a_P U_P at fixed (x, U_T), the
-        coefficients a from the loads at unit pitch, unit pitch rate and unit U_P (four
-        evaluations of the loads, exact for an affine model), the unit controls' and the
-        motion's inputs combined with them (U_P = lambda + w_dot + mu cos psi w_x).
+        coefficients a the loads' derivatives at the rigid blade (one call of the model's
+        analytic :meth:`~rotorlab.aero.Aerodynamics.load_derivatives` when it has one, else
+        the loads at unit pitch, unit pitch rate and unit U_P: four evaluations, exact for an
+        affine model), the unit controls' and the motion's inputs combined with them
+        (U_P = lambda + w_dot + mu cos psi w_x); the controls' factors of psi alone (cos psi,
+        sin psi, the higher-harmonic pitch) multiply the span integrals.
         """
         psi = np.atleast_1d(np.asarray(psi, dtype=float))
         quad = self._quadrature(psi)
@@ -344,9 +354,58 @@ class TrimModel:
         pc = psi[:, None]
         eta = self.mode.shape(x, 0)
         eta_x = self.mode.shape(x, 1)
-        zero, one = np.zeros_like(x), np.ones_like(x)
-        # rows: reference (all zero), unit theta, unit theta_dot, unit U_P (inflow)
         geo = self.geometry.at(x)
+        a_theta, a_rate, a_P = self._load_slopes(x, pc, geo)
+        weight = eta * geo.chord_ratio * quad.weights
+        i_theta, i_rate, i_P, i_Px, i_twist, C, K = np.sum(
+            np.stack(
+                [
+                    a_theta,
+                    a_rate,
+                    a_P,
+                    a_P * x,
+                    a_theta * geo.pretwist,
+                    a_P * eta,  # g' = 1: U_P = eta
+                    a_P * eta_x,  # g = 1: U_P = mu cos psi eta_x (mu cos psi outside)
+                ]
+            )
+            * weight,
+            axis=-1,
+        )
+        c, s = np.cos(psi), np.sin(psi)
+        higher = self.pitch_fixed
+        fixed = i_twist + higher.theta(psi) * i_theta + higher.theta_dot(psi) * i_rate
+        F = np.stack(
+            [i_theta, c * i_theta - s * i_rate, s * i_theta + c * i_rate, i_P, c * i_Px, s * i_Px]
+            + [fixed * np.ones_like(psi)],
+            axis=1,
+        )
+        return F, -C, -(self.mu * c) * K
+
+    def _load_slopes(self, x: np.ndarray, pc: np.ndarray, geo: Any):
+        """dp_z / d(theta, theta_dot, U_P) at the rigid blade (zero pitch, rate and inflow)
+        on the nodes ``x`` (m, n) at azimuths ``pc`` (m, 1): the analytic derivatives of the
+        aerodynamics when it overrides ``load_derivatives`` (one evaluation), else the
+        differences of four evaluations of its loads (exact for an affine model; the default
+        complex step would cost five complex evaluations)."""
+        zero = np.zeros_like(x)
+        analytic = type(self.aero).load_derivatives is not Aerodynamics.load_derivatives
+        if analytic:
+            flow = trim_section_flow(
+                x,
+                pc,
+                mu=self.mu,
+                theta=zero,
+                theta_dot=zero,
+                inflow=zero,
+                semichord=geo.semichord,
+                ac_offset=geo.ac_offset,
+            )
+            _loads, D = self.aero.load_derivatives(flow)
+            dp = np.broadcast_to(np.asarray(D, dtype=float)[0], (5,) + x.shape)
+            return dp[3], dp[4], dp[1]
+        one = np.ones_like(x)
+        # rows: reference (all zero), unit theta, unit theta_dot, unit U_P (inflow)
         loads = self.aero.sectional_loads(
             x,
             pc,
@@ -357,13 +416,8 @@ class TrimModel:
             semichord=geo.semichord,
             ac_offset=geo.ac_offset,
         )
-        weight = eta * geo.chord_ratio
-        a = weight * (loads.p_z[1:] - loads.p_z[0])  # (3, m, n): theta, theta_dot, U_P
-        theta, theta_dot, lam = self._basis_inputs(x, pc)  # (7, m, n) each
-        F = quad.integrate(a[0] * theta + a[1] * theta_dot + a[2] * lam)  # (7, m)
-        C = quad.integrate(a[2] * eta)  # g' = 1: U_P = eta
-        K = quad.integrate(a[2] * (self.mu * np.cos(pc)) * eta_x)  # g = 1: U_P = mu c eta_x
-        return F.T, -C, -K
+        p_z = np.asarray(loads.p_z, dtype=float)
+        return p_z[1] - p_z[0], p_z[2] - p_z[0], p_z[3] - p_z[0]
 
     def _flap_matrix(self):
         """A(psi) of the homogeneous 2-state flap equation (g, g'), vectorised over psi."""
@@ -594,16 +648,17 @@ class TrimModel:
         lambda_0: float,
     ) -> RotorLoads:
         """Rotor coefficients for the given controls, inflow constant and disk tilt."""
-        from rotorlab._checks import check_scalar
-
-        state = self.inflow.state(self.mu, alpha_R, lambda_0)
-        u = self.controls_vector(theta_0, theta_1c, theta_1s, state)
-        x = self.quad.x
-        pc = self.psi[:, None]
+        key = (theta_0, theta_1c, theta_1s, alpha_R, lambda_0)
+        if key in self._prefetched:
+            return self._prefetched.pop(key)
         theta_0, theta_1c, theta_1s = (
             check_scalar(name, v)
             for name, v in (("theta_0", theta_0), ("theta_1c", theta_1c), ("theta_1s", theta_1s))
         )
+        state = self.inflow.state(self.mu, alpha_R, lambda_0)
+        u = self.controls_vector(theta_0, theta_1c, theta_1s, state)
+        x = self.quad.x
+        pc = self.psi[:, None]
         geo = self._geo
         # Eq. 3 on the load grid: the controls' first harmonic plus the fixed higher-harmonic
         # pitch (PitchSchedule.theta and theta_dot, summed in their order)
@@ -635,6 +690,12 @@ class TrimModel:
                 motion = self._flap_motion(g, g_dot)
                 w_x = motion.w_x
             loads = self._section_loads(theta_pitch, theta_rate, inflow, motion)
+        return self._rotor_loads(loads, w_x, g, g_dot, state, r)
+
+    def _rotor_loads(self, loads, w_x, g, g_dot, state, r, batch: bool = False) -> Any:
+        """The rotor coefficients from the sectional loads on the load grid (with
+        ``batch``: a leading axis of several controls, a list of RotorLoads)."""
+        x, geo = self.quad.x, self._geo
         c, s = self._pitch_grid[0], self._pitch_grid[1]  # cos psi, sin psi, (m, 1)
         p_z, p_y = loads.p_z, loads.p_y
         # the span integrals of thrust, H force, side force, torque and flap moment at once
@@ -644,18 +705,65 @@ class TrimModel:
         )
         c, s = c[:, 0], s[:, 0]
         k = self.scale
-        return RotorLoads(
-            C_T=float(k * T.mean()),
-            C_H=float(k * H.mean()),
-            C_Y=float(k * Y.mean()),
-            C_Q=float(k * Qt.mean()),
-            C_Mp=float(k * (Mf * c).mean()),
-            C_Mr=float(k * (Mf * s).mean()),
-            g=g,
-            g_dot=g_dot,
-            inflow=state,
-            aero_states=r,
+        if not batch:
+            T, H, Y, Qt, Mf = (v[None] for v in (T, H, Y, Qt, Mf))
+            g, g_dot, state = g[None], g_dot[None], [state]
+        out = [
+            RotorLoads(
+                C_T=float(k * T[i].mean()),
+                C_H=float(k * H[i].mean()),
+                C_Y=float(k * Y[i].mean()),
+                C_Q=float(k * Qt[i].mean()),
+                C_Mp=float(k * (Mf[i] * c).mean()),
+                C_Mr=float(k * (Mf[i] * s).mean()),
+                g=g[i],
+                g_dot=g_dot[i],
+                inflow=state[i],
+                aero_states=r,
+            )
+            for i in range(len(state))
+        ]
+        return out if batch else out[0]
+
+    def prefetch_loads(self, controls: list[tuple]) -> None:
+        """Compute :meth:`loads` for several sets of arguments ``(theta_0, theta_1c,
+        theta_1s, alpha_R, lambda_0)`` in one vectorised pass and keep them for the calls
+        with exactly those arguments (each served once): the columns of the trim's
+        finite-difference Jacobian.  Only for the superposed unit responses (affine
+        aerodynamics without states or prescribed motion); otherwise nothing is kept and
+        :meth:`loads` computes each call.  The results are those of the single calls (the
+        same operations, elementwise)."""
+        self._prefetched = {}
+        if self.states is not None or self._fixed_motion is not None or not self.affine:
+            return
+        if len(controls) < 2:
+            return
+        th0, th1c, th1s = (
+            np.array([check_scalar(name, c[i]) for c in controls])[:, None, None]
+            for i, name in enumerate(("theta_0", "theta_1c", "theta_1s"))
         )
+        states = [self.inflow.state(self.mu, c[3], c[4]) for c in controls]
+        x = self.quad.x
+        pc = self.psi[:, None]
+        geo = self._geo
+        cos1, sin1, fixed_theta, fixed_rate = self._pitch_grid
+        theta_pitch = geo.pretwist + (th0 + th1c * cos1 + th1s * sin1 + fixed_theta)
+        theta_rate = (-th1c * sin1 + th1s * cos1 + fixed_rate) * np.ones_like(x)
+        inflow = np.stack([np.broadcast_to(st(x, pc), x.shape) for st in states])
+        us = [
+            self.controls_vector(float(c[0]), float(c[1]), float(c[2]), st)
+            for c, st in zip(controls, states, strict=True)
+        ]
+        g = np.stack([self.G @ u for u in us])  # (k, N): the single calls' products
+        g_dot = np.stack([self.G_dot @ u for u in us])
+        motion = BladeMotion(
+            w=self._eta * g[:, :, None],
+            w_x=self._eta_x * g[:, :, None],
+            w_dot=self._eta * g_dot[:, :, None],
+        )
+        loads = self._section_loads(theta_pitch, theta_rate, inflow, motion)
+        results = self._rotor_loads(loads, motion.w_x, g, g_dot, states, None, batch=True)
+        self._prefetched = {tuple(c): res for c, res in zip(controls, results, strict=True)}
 
     def _with_states(self, u, pitch, state, theta, theta_rate, inflow):
         """g, g', the blade motion, the sectional loads and the states (N, S, n_a) of an

@@ -57,6 +57,10 @@ class MomentTrim(TrimProcedure):
         ct, lam = self._hover_estimate(ctx)
         return np.array([ct, 0.0, 0.0, lam])
 
+    def load_arguments(self, ctx: TrimContext, z: np.ndarray) -> tuple:
+        _ct, th1c, th1s, lam0 = (float(v) for v in z)
+        return ctx.flight.theta_0, th1c, th1s, ctx.flight.alpha_R, lam0
+
     def evaluate(self, ctx: TrimContext, z: np.ndarray):
         ct, th1c, th1s, lam0 = (float(v) for v in z)
         m = ctx.model

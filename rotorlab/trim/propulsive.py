@@ -350,6 +350,10 @@ class PropulsiveTrim(TrimProcedure):
         theta0 = (cw / m.scale + 0.5 * lam) / (1.0 / 3.0 + 0.5 * mu**2)
         return np.array([theta0, 0.0, 0.0, alpha, lam])
 
+    def load_arguments(self, ctx: TrimContext, z: np.ndarray) -> tuple:
+        th0, th1c, th1s, alpha, lam0 = (float(v) for v in z)
+        return th0, th1c, th1s, alpha, lam0
+
     def evaluate(self, ctx: TrimContext, z: np.ndarray):
         th0, th1c, th1s, alpha, lam0 = (float(v) for v in z)
         m = ctx.model
