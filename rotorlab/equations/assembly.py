@@ -136,6 +136,9 @@ class Assembly:
         """(f, k) -> (n_points, n_f) shape derivatives d^k/dx0^k (with the sign of v), for
         every field and order of the generated tables or the ``needed`` (f, k) only."""
         flat = np.asarray(x, dtype=float).ravel()
+        # the shapes are evaluated once per distinct station (the aerodynamic nodes repeat on
+        # every azimuth without reversed flow) and gathered back
+        nodes, back = np.unique(flat, return_inverse=True)
         out = {}
         for f, kmax in gen_fields().items():
             fam = self.modes[FAMILY_OF[f]]
@@ -143,7 +146,7 @@ class Assembly:
                 if needed is not None and (f, k) not in needed:
                     continue
                 if self.counts[f]:
-                    s = fam.shape(flat, k).T * (SIGN[f] / self.length**k)
+                    s = fam.shape(nodes, k)[:, back].T * (SIGN[f] / self.length**k)
                 else:
                     s = np.zeros((flat.size, 0))
                 out[(f, k)] = s.reshape(np.shape(x) + (self.counts[f],))
@@ -293,6 +296,17 @@ class Assembly:
             if np.any(powers):
                 A *= col[:, None] ** powers[None, :]
         return A
+
+    def _time_functions_on(self, psi: np.ndarray) -> np.ndarray:
+        """:meth:`time_functions` of the assembly's monomials, kept for the last azimuth grid
+        (a point's systems are all assembled on the same samples); read-only."""
+        key = np.atleast_1d(np.asarray(psi, dtype=float)).tobytes()
+        last = self.__dict__.get("_time_last")
+        if last is None or last[0] != key:
+            A = self.time_functions(psi)
+            A.setflags(write=False)
+            last = self.__dict__["_time_last"] = (key, A)
+        return last[1]
 
     # -- aerodynamic quadrature ----------------------------------------------------------------
     def aero_quadrature(self, psi: np.ndarray):
@@ -574,7 +588,7 @@ class Assembly:
     # -- the equations -------------------------------------------------------------------------
     def structural(self, psi: np.ndarray, z: np.ndarray | None = None, *, jacobian: bool = True):
         """Structural-inertial forces (m, n) and Jacobian (m, n, 3n) at modal jets z (m, 3n)."""
-        A = self.time_functions(psi)
+        A = self._time_functions_on(psi)
         m, n, n3 = A.shape[0], self.n, 3 * self.n
         r = A.shape[1]
         K = (A @ self.K.reshape(r, n * n3)).reshape(m, n, n3)
