@@ -123,26 +123,35 @@ class QuasiSteadyAerodynamics(Aerodynamics):
         Q = three_quarter_chord_velocity(flow)
         b3 = (1.5 - xa) * b
         on = x <= self.tip_loss
+        lift = _masked(on)
         D = np.zeros((3, 5) + shape)
         # p_z
-        D[0, 0] = np.where(on, Q + U_T * th + 0.5 * b * thd, 0.0)
-        D[0, 1] = np.where(on, -U_T, 0.0)
-        D[0, 3] = np.where(on, U_T * U_T, 0.0)
-        D[0, 4] = np.where(on, b3 * U_T, 0.0)
+        D[0, 0] = lift(Q + U_T * th + 0.5 * b * thd)
+        D[0, 1] = lift(-U_T)
+        D[0, 3] = lift(U_T * U_T)
+        D[0, 4] = lift(b3 * U_T)
         # p_y: induced drag on the lifting span, profile drag everywhere
         drag = 2.0 * (self.cd0 / self.lift_slope) * U_T
-        D[1, 0] = np.where(on, -U_P * th, 0.0) - drag
-        D[1, 1] = np.where(on, U_P - Q - 0.5 * b * thd, 0.0)
-        D[1, 3] = np.where(on, -U_P * U_T, 0.0)
-        D[1, 4] = np.where(on, -b3 * U_P, 0.0)
+        D[1, 0] = lift(-U_P * th) - drag
+        D[1, 1] = lift(U_P - Q - 0.5 * b * thd)
+        D[1, 3] = lift(-U_P * U_T)
+        D[1, 4] = lift(-b3 * U_P)
         # q_x
-        D[2, 0] = np.where(on, b * (xa * (Q + U_T * th) - 0.5 * (1.0 - xa) * b * thd), 0.0)
-        D[2, 1] = np.where(on, -b * xa * U_T, 0.0)
-        D[2, 3] = np.where(on, b * xa * U_T * U_T, 0.0)
-        D[2, 4] = np.where(on, b * b * (xa - 0.5) * (1.0 - xa) * U_T, 0.0)
+        D[2, 0] = lift(b * (xa * (Q + U_T * th) - 0.5 * (1.0 - xa) * b * thd))
+        D[2, 1] = lift(-b * xa * U_T)
+        D[2, 3] = lift(b * xa * U_T * U_T)
+        D[2, 4] = lift(b * b * (xa - 0.5) * (1.0 - xa) * U_T)
         if self.reverse_flow != 1:
             D = np.where(loads.reversed, float(self.reverse_flow) * D, D)
         return loads, D
+
+
+def _masked(on: Any) -> Any:
+    """``value -> np.where(on, value, 0.0)``, the identity where ``on`` holds everywhere (no
+    tip loss: the same values without the selection)."""
+    if np.all(on):
+        return lambda value: value
+    return lambda value: np.where(on, value, 0.0)
 
 
 def three_quarter_chord_velocity(flow: SectionFlow) -> Any:
@@ -167,11 +176,11 @@ def attached_flow_loads(aero: Any, flow: SectionFlow, Q_c: Any) -> SectionalLoad
     U_T, U_P, thd = flow.U_T, flow.U_P, flow.theta_dot
     b = flow.semichord
     xa = flow.ac_offset
-    lift_on = x <= aero.tip_loss
-    p_z = np.where(lift_on, U_T * Q_c + 0.5 * b * U_T * thd, 0.0)
-    induced = np.where(lift_on, -U_P * (Q_c + 0.5 * b * thd), 0.0)
+    lift = _masked(x <= aero.tip_loss)
+    p_z = lift(U_T * Q_c + 0.5 * b * U_T * thd)
+    induced = lift(-U_P * (Q_c + 0.5 * b * thd))
     p_y = induced - (aero.cd0 / aero.lift_slope) * U_T**2
-    q_x = np.where(lift_on, b * (xa * U_T * Q_c - 0.5 * (1.0 - xa) * b * U_T * thd), 0.0)
+    q_x = lift(b * (xa * U_T * Q_c - 0.5 * (1.0 - xa) * b * U_T * thd))
     return loads_with_reversed_flow(aero.reverse_flow, flow, p_z, p_y, q_x)
 
 
