@@ -189,7 +189,7 @@ def main() -> None:
     from scipy.integrate import solve_ivp
 
     from rotorlab.analysis import Analysis
-    from rotorlab.configurations import get_case
+    from rotorlab.cases import get_case
 
     case = get_case("soft-inplane")
     analysis = Analysis(case, k=(0, 1, 2))

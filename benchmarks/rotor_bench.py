@@ -52,7 +52,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from rotorlab.analysis import RotorAnalysis
-    from rotorlab.configurations import get_case
+    from rotorlab.cases import get_case
 
     case = get_case("soft-inplane")
     body = {"inertia_x": 1.81, "inertia_y": 7.19, "height": 0.30}

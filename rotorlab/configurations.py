@@ -1,10 +1,12 @@
-"""The paper's named rotor configurations (section 4.1 of the seed paper) as cases.
+"""Deprecated: the old import path of the paper's cases.  Import from :mod:`rotorlab.cases`
+(``get_case``, ``available_cases``, ``paper_blade``) and :mod:`rotorlab.parameters`
+(``RotorCase``, ``RotorParameters``, ``ModalDamping``, ``FlightCondition``) instead.
 
-Kept for the old import path: the cases are the shipped case files of :mod:`rotorlab.cases`
-(their only definition), and :func:`get_case` is :func:`rotorlab.cases.get_case`.  A
-:class:`~rotorlab.parameters.RotorCase` bundles a :class:`~rotorlab.blade.base.Blade`, the
-aerodynamics, the rotor-level parameters, the modal structural damping and the flight
-condition (the classes live in :mod:`rotorlab.parameters`, re-exported here).
+Each name taken from here is the same object as at its new place, and taking it warns with
+a :class:`DeprecationWarning` that names the new import (``from rotorlab.configurations
+import get_case`` -> ``from rotorlab.cases import get_case``).  The paper's cases are the
+shipped case files of :mod:`rotorlab.cases` (their only definition; ``rotorlab case show
+soft-inplane``).
 
 References
 ----------
@@ -13,15 +15,36 @@ Seed paper, section 4.1 ("Assumptions and numerical values used in the computati
 
 from __future__ import annotations
 
-from rotorlab.cases import available_cases, get_case, paper_blade
-from rotorlab.parameters import FlightCondition, ModalDamping, RotorCase, RotorParameters
+import warnings
+from typing import Any
 
-__all__ = [
-    "FlightCondition",
-    "ModalDamping",
-    "RotorCase",
-    "RotorParameters",
-    "available_cases",
-    "get_case",
-    "paper_blade",
-]
+from rotorlab import cases, parameters
+
+#: name -> the module it is imported from now
+MOVED = {
+    "available_cases": cases,
+    "get_case": cases,
+    "paper_blade": cases,
+    "FlightCondition": parameters,
+    "ModalDamping": parameters,
+    "RotorCase": parameters,
+    "RotorParameters": parameters,
+}
+
+__all__ = sorted(MOVED)
+
+
+def __getattr__(name: str) -> Any:
+    module = MOVED.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    warnings.warn(
+        f"rotorlab.configurations is deprecated: use `from {module.__name__} import {name}`",
+        DeprecationWarning,
+        stacklevel=2,
+    )
+    return getattr(module, name)
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *MOVED])

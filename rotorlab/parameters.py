@@ -20,7 +20,7 @@ the aerodynamics               lift slope a, c_d0, tip loss B, reversed-flow fac
 --set NAME=VALUE`` uses), routing the name to its owner; ``semichord`` is accepted as the
 blade's ``chord / 2``.
 
-The paper's named cases (:mod:`rotorlab.configurations`) are built from these classes; the
+The paper's named cases (:func:`rotorlab.cases.get_case`) are built from these classes; the
 trim and the equations of motion depend on this module only.
 """
 

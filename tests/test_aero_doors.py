@@ -54,7 +54,7 @@ def _run(*args, cwd=None):
 
 def _python(name, options):
     from rotorlab.analysis import Analysis
-    from rotorlab.configurations import get_case
+    from rotorlab.cases import get_case
     from rotorlab.errors import OptionsNotCarried
 
     if name == "table":  # a table covers reversed flow itself: the case's F is dropped, saying so

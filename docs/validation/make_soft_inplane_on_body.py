@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from rotorlab.analysis import Analysis, RotorAnalysis
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 
 OUT = Path(__file__).resolve().parents[1] / "figures" / "rotor"
 

@@ -77,7 +77,7 @@ class QuasiSteadyAerodynamics(Aerodynamics):
         B in [0.5, 1] (paper 1).
     reverse_flow : int
         F in {-1, 0, 1} (paper symbol list; default 1, reversed flow ignored; the paper's
-        cases use -1, see :mod:`rotorlab.configurations`).
+        cases use -1, see :func:`rotorlab.cases.get_case`).
 
     The semichord and the aerodynamic-centre offset are the blade's (they arrive in the
     :class:`~rotorlab.aero.base.SectionFlow`), precone enters the kinematics.

@@ -1,7 +1,7 @@
 """The rotor on its body: N blades (identical or dissimilar) in multiblade coordinates, a
 body the hub sits on, inflow states; stability in the fixed frame.
 
->>> from rotorlab.configurations import get_case
+>>> from rotorlab.cases import get_case
 >>> from rotorlab.models import get_model
 >>> from rotorlab.trim import trim
 >>> case = get_case("soft-inplane")

@@ -68,8 +68,8 @@ class TrimContext:
     """What a procedure needs: the model and the case's rotor and flight parameters."""
 
     model: TrimModel
-    rotor: Any  # rotorlab.configurations.RotorParameters
-    flight: Any  # rotorlab.configurations.FlightCondition
+    rotor: Any  # rotorlab.parameters.RotorParameters
+    flight: Any  # rotorlab.parameters.FlightCondition
 
 
 @attrs.frozen(kw_only=True)

@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 from rotorlab.aero.base import SectionFlow
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from rotorlab.equations import _generated_hub as gh
 from rotorlab.equations.hub import HubAssembly
 from rotorlab.models import OperatingPoint, get_model

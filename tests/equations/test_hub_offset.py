@@ -20,7 +20,7 @@ import attrs
 import numpy as np
 import pytest
 
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from tests.equations.test_physics import first_order_eigs, vacuum_model
 
 MODES = (2, 2, 1)

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from tests.equations.test_physics import second_order, vacuum_model
 from tests.reference.paper_blade import paper_blade
 

@@ -26,7 +26,7 @@ import functools
 import numpy as np
 import pytest
 
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from rotorlab.models import OperatingPoint, floquet_stability, get_model
 from rotorlab.periodic import get_solver
 from tests._parameter_changes import CHANGED

@@ -36,7 +36,7 @@ import pytest
 from scipy.linalg import eigh
 
 from rotorlab.aero import QuasiSteadyAerodynamics
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from rotorlab.models import OperatingPoint, floquet_stability, get_model
 from rotorlab.periodic import get_solver
 from tests.reference.paper_blade import paper_blade

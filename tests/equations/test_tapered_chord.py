@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 from rotorlab.blade import TabulatedBlade
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from rotorlab.models import OperatingPoint, floquet_stability, get_model
 from rotorlab.periodic import get_solver
 from tests.reference.paper_blade import PAPER, paper_blade

@@ -183,7 +183,7 @@ def test_bo105_air_resonance_mode_at_80_kt_against_the_flight_test():
     test bounds it between 1 and 2 times the measured value so that the disagreement stays
     on record."""
     from rotorlab.analysis import RotorAnalysis
-    from rotorlab.configurations import get_case
+    from rotorlab.cases import get_case
 
     R, omega, chord, rho, gamma = 4.91, 44.4, 0.27, 1.225, 5.5
     m0 = 3.0 * rho * 2.0 * math.pi * chord * R / gamma

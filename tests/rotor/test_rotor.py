@@ -26,7 +26,7 @@ from scipy.integrate import solve_ivp
 from rotorlab.aero import QuasiSteadyAerodynamics
 from rotorlab.blade.rigid import RigidBlade
 from rotorlab.body import get_body
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from rotorlab.inflow.dynamic import PittPeters
 from rotorlab.models import OperatingPoint, get_model
 from rotorlab.parameters import ModalDamping

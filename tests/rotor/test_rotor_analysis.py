@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from rotorlab.analysis import Analysis, RotorAnalysis
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from rotorlab.rotor import at_rotor_speed
 
 CASE = get_case("soft-inplane")

@@ -20,7 +20,7 @@ import pytest
 
 from rotorlab import cases
 from rotorlab.analysis import RotorAnalysis
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 
 EXE = shutil.which("rotorlab")
 BODY = {"inertia_x": 1.81, "inertia_y": 7.19, "height": 0.3}

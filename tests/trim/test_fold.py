@@ -29,7 +29,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rotorlab.aero import PitchSchedule, SpanGeometry
-from rotorlab.configurations import get_case
+from rotorlab.cases import get_case
 from rotorlab.errors import TrimError
 from rotorlab.inflow import get_inflow
 from rotorlab.periodic import get_solver
