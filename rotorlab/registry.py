@@ -212,8 +212,25 @@ class Registry(Generic[T]):
         return obj
 
     def name_of(self, part: Any) -> str | None:
-        """The registered name of a part's class (an instance or a class), or None."""
+        """The registered name of a part's class (an instance or a class), or None.
+
+        A name registered at run time or already imported, or one whose entry point names
+        the class's own ``module:Class``, is found without importing any other plugin;
+        only a class registered under another import path (a re-export) has every plugin
+        of the group imported to compare."""
         cls = part if isinstance(part, type) else type(part)
+        path = f"{cls.__module__}:{cls.__qualname__}"
+        eps = self._discover()
+        for name in self.names():
+            known = self._extra.get(name) or self._loaded.get(name)
+            if known is cls:
+                return name
+            if known is None and name in eps and eps[name].value == path:
+                try:
+                    if self.get(name) is cls:
+                        return name
+                except PluginError:
+                    continue
         for name in self.names():
             try:
                 if self.get(name) is cls:

@@ -90,3 +90,44 @@ def test_name_class_or_instance_are_accepted():
         reg.resolve(by_name, steps=10)
     with pytest.raises(PluginError, match="name, a class or an instance"):
         reg.resolve(3.0)
+
+
+def _fresh(group: str):
+    """A new registry of ``group`` (nothing loaded yet), as the process's own would be."""
+    from rotorlab.registry import Registry
+
+    reg = get_registry(group)
+    return Registry(group, reg._interface_path, reg.kind)
+
+
+def test_name_of_imports_only_the_plugin_whose_entry_point_names_the_class():
+    """A case file names its parts (rotorlab.cases.settings_to_dict): finding the name of
+    one class imports no other plugin of the group (it imported every one, e.g. the
+    scipy-ivp plugin with scipy.integrate, before)."""
+    from rotorlab.periodic.transition import TransitionMatrixSolver
+
+    reg = _fresh("rotorlab.periodic_solvers")
+    assert reg.name_of(TransitionMatrixSolver) == "transition-matrix"
+    assert list(reg._loaded) == ["transition-matrix"]
+    assert reg.name_of(TransitionMatrixSolver()) == "transition-matrix"
+
+
+def test_name_of_a_class_registered_by_a_re_export_path(monkeypatch):
+    """An entry point naming a re-export (``package:Class``, not the class's own module)
+    is still found, by importing the group's plugins to compare; an unregistered class
+    has no name."""
+    from importlib.metadata import EntryPoint
+
+    from rotorlab.blade.uniform import UniformBlade
+
+    reg = _fresh("rotorlab.blades")
+    eps = dict(reg._discover())
+    eps["uniform"] = EntryPoint("uniform", "rotorlab.blade:UniformBlade", reg.group)
+    monkeypatch.setattr(reg, "_entry_points", eps)
+    assert UniformBlade.__module__ == "rotorlab.blade.uniform"
+    assert reg.name_of(UniformBlade) == "uniform"
+
+    class Unregistered(UniformBlade):
+        pass
+
+    assert reg.name_of(Unregistered) is None
