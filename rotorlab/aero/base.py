@@ -37,6 +37,8 @@ import attrs
 import numpy as np
 from numpy.typing import ArrayLike
 
+from rotorlab.errors import InputError, PluginError
+
 __all__ = [
     "CS_STEP",
     "FLOW_VARIABLES",
@@ -413,8 +415,6 @@ def probe_load_derivatives(aero: Aerodynamics, *, rtol: float = 1e-4) -> float:
         default (complex-step) ``load_derivatives`` the loads are not complex-step safe;
         with an analytic override, it does not match the loads.
     """
-    from rotorlab.errors import InputError, PluginError
-
     rng = np.random.default_rng(20261221)
     shape = (6, 11)
     spread = {"U_T": 1.0, "U_P": 0.2, "U_R": 0.5, "theta": 0.4, "theta_dot": 0.4}

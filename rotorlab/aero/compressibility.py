@@ -91,6 +91,7 @@ def sonic_pressure_coefficient(M: Any) -> Any:
 def critical_mach_number(cp_min0: float, rule: str = "karman-tsien") -> float:
     """M_cr of a section with incompressible minimum pressure coefficient ``cp_min0`` < 0:
     the root of Cp_rule(M) = Cp*(M) in (0, 1) (Anderson 2011, sec. 11.6)."""
+    # start-up: scipy.optimize (~0.2 s) only for a critical Mach number
     from scipy.optimize import brentq
 
     cp0 = float(cp_min0)

@@ -85,6 +85,7 @@ class _Spline1D:
     """
 
     def __init__(self, knots: np.ndarray, periodic: bool = False) -> None:
+        # start-up: scipy.interpolate only for a table's spline
         from scipy.interpolate import CubicSpline
 
         self.knots = np.asarray(knots, dtype=float)

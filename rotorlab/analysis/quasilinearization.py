@@ -30,6 +30,7 @@ from rotorlab.errors import (
     QuasilinearizationError,
     SingularPeriodicSystemError,
 )
+from rotorlab.periodic import DEFAULT_SOLVER, get_solver
 
 __all__ = ["Equilibrium", "Iterate", "quasilinearize"]
 
@@ -245,8 +246,6 @@ def quasilinearize(
     SingularPeriodicSystemError
         A linear step has no unique periodic solution (a Floquet multiplier at 1).
     """
-    from rotorlab.periodic import DEFAULT_SOLVER, get_solver
-
     tol = check_positive("tol", tol)
     max_iter = check_int("max_iter", max_iter, minimum=1)
     min_iter = check_int("min_iter", min_iter, minimum=0)

@@ -22,6 +22,8 @@ from typing import Any
 
 import numpy as np
 
+from rotorlab._checks import check_int
+from rotorlab.aero.base import SectionFlow
 from rotorlab.aero.stations import lagrange_basis, state_stations
 from rotorlab.equations import _generated as gen
 from rotorlab.errors import InputError
@@ -45,8 +47,6 @@ class AeroStates:
     """
 
     def __init__(self, assembly: Any, stations: int = 8) -> None:
-        from rotorlab._checks import check_int
-
         self.assembly = assembly
         self.aero = assembly.aero
         self.n_a = int(getattr(self.aero, "n_states", 0))
@@ -83,8 +83,6 @@ class AeroStates:
         return J, base
 
     def _flow(self, setup: dict[str, Any], values: list):
-        from rotorlab.aero.base import SectionFlow
-
         return SectionFlow(
             x=setup["radial"],
             U_T=values[0],

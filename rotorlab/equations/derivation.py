@@ -586,55 +586,10 @@ def generate(hub=None, header: str = HEADER) -> str:
     tables, coefs, aero, proj = built[:4]
     jets = list(JET_SYMBOLS) + ([] if hub is None else list(hub["jets"]) + list(hub["inflow"]))
     jet_names = {str(s) for s in jets}
-    params = PARAMS + ["RC", "spin"] + ([] if hub is None else ["lfs"])
-    lines = [header]
-    lines.append(f"TIME = {tuple(TIME)!r}")
-    lines.append(f"PARAMS = {tuple(params)!r}")
-    lines.append(f"JETS = {tuple(str(s) for s in JET_SYMBOLS)!r}")
-    test_jets = [f + str(k) for f, k in TEST_JETS]
-    if hub is not None:
-        lines.append(f"HUB_JETS = {tuple(str(s) for s in hub['jets'])!r}")
-        lines.append(f"INFLOW_JETS = {tuple(str(s) for s in hub['inflow'])!r}")
-        test_jets += [f"{f}0" for f in hub["tests"]]
-    lines.append(f"TEST_JETS = {tuple(test_jets)!r}")
-    lines.append("")
-    for name, value in tables.items():
-        lines.append(f"{name.upper()} = {_fmt(value)}")
-        lines.append("")
-    # coefficients
-    lines.append(f"N_COEFFICIENTS = {len(coefs)}")
-    lines.append("")
-    lines.append("")
-    lines.append("def spatial_coefficients(p):")
-    lines.append('    """Every coefficient on the span nodes, (N_COEFFICIENTS, n_nodes)."""')
-    used = sorted({str(s) for c in coefs for s in c.free_symbols})
-    for name in used:
-        lines.append(f"    {name} = p[{name!r}]")
-    lines.append("    one = np.ones_like(x0)")
-    lines.append("    return np.array([")
-    for c in coefs:
-        lines.append(f"        {_code(c)} * one,")
-    lines.append("    ])")
-    lines.append("")
-    lines.append("")
-    # aerodynamic kinematics
+    lines = _table_code(hub, header, tables)
+    lines += _coefficient_code(coefs)
     keys = tuple(aero)
-    lines.append("def aero_kinematics(J, p, mu, spsi, cpsi, lam):")
-    lines.append(f'    """{", ".join(keys)} from the jets ``J`` (mapping jet name -> array)."""')
-    syms = sorted(
-        {str(s) for e in aero.values() for s in e.free_symbols} - {"mu", "spsi", "cpsi", "lam"},
-    )
-    for name in syms:
-        src = "J" if name in jet_names else "p"
-        lines.append(f"    {name} = {src}[{name!r}]")
-    subs, reduced = sp.cse([aero[k] for k in keys], optimizations="basic")
-    for sym, expr in subs:
-        lines.append(f"    {sym} = {_code(expr)}")
-    for key, expr in zip(keys, reduced, strict=True):
-        lines.append(f"    {key} = {_code(expr)}")
-    lines.append(f"    return {', '.join(keys)}")
-    lines.append("")
-    lines.append("")
+    lines += _kinematics_code(aero, keys, jet_names)
     loads = [proj] + ([] if hub is None else [built[4]])
     used = sorted(
         {str(s) for e in aero.values() for s in e.free_symbols}
@@ -650,27 +605,7 @@ def generate(hub=None, header: str = HEADER) -> str:
     )
     # derivatives of the kinematics and of the projections w.r.t. the jets
     jets_used = [sp.Symbol(u) for u in used]
-    lines.append("def aero_kinematics_jacobian(J, p, mu, spsi, cpsi, lam):")
-    lines.append(
-        '    """{flow velocity: {jet: d velocity / d jet}} (each a polynomial in the jets)."""'
-    )
-    syms = sorted(
-        {str(s) for e in aero.values() for s in e.free_symbols} - {"mu", "spsi", "cpsi", "lam"}
-    )
-    for name in syms:
-        src = "J" if name in jet_names else "p"
-        lines.append(f"    {name} = {src}[{name!r}]")
-    lines.append("    return {")
-    for key in keys:
-        parts = []
-        for js in jets_used:
-            dexpr = sp.expand(sp.diff(aero[key], js))
-            if dexpr != 0:
-                parts.append(f"{str(js)!r}: {_code(dexpr)}")
-        lines.append(f"        {key!r}: {{{', '.join(parts)}}},")
-    lines.append("    }")
-    lines.append("")
-    lines.append("")
+    lines += _kinematics_jacobian_code(aero, keys, jets_used, jet_names)
     lines += _projection_jacobian_code(
         "aero_projection", "{test jet: {load: {jet: d coefficient / d jet}}}", proj, jets_used
     )
@@ -685,6 +620,93 @@ def generate(hub=None, header: str = HEADER) -> str:
         )
     lines.append("")
     return "\n".join(lines)
+
+
+def _table_code(hub: dict | None, header: str, tables: dict) -> list[str]:
+    """The header, the names (time functions, parameters, jets, test jets) and the weak-form
+    tables of the generated module."""
+    params = PARAMS + ["RC", "spin"] + ([] if hub is None else ["lfs"])
+    lines = [header]
+    lines.append(f"TIME = {tuple(TIME)!r}")
+    lines.append(f"PARAMS = {tuple(params)!r}")
+    lines.append(f"JETS = {tuple(str(s) for s in JET_SYMBOLS)!r}")
+    test_jets = [f + str(k) for f, k in TEST_JETS]
+    if hub is not None:
+        lines.append(f"HUB_JETS = {tuple(str(s) for s in hub['jets'])!r}")
+        lines.append(f"INFLOW_JETS = {tuple(str(s) for s in hub['inflow'])!r}")
+        test_jets += [f"{f}0" for f in hub["tests"]]
+    lines.append(f"TEST_JETS = {tuple(test_jets)!r}")
+    lines.append("")
+    for name, value in tables.items():
+        lines.append(f"{name.upper()} = {_fmt(value)}")
+        lines.append("")
+    return lines
+
+
+def _coefficient_code(coefs: list) -> list[str]:
+    """``N_COEFFICIENTS`` and ``spatial_coefficients(p)``: every coefficient on the nodes."""
+    lines = [f"N_COEFFICIENTS = {len(coefs)}", "", ""]
+    lines.append("def spatial_coefficients(p):")
+    lines.append('    """Every coefficient on the span nodes, (N_COEFFICIENTS, n_nodes)."""')
+    used = sorted({str(s) for c in coefs for s in c.free_symbols})
+    for name in used:
+        lines.append(f"    {name} = p[{name!r}]")
+    lines.append("    one = np.ones_like(x0)")
+    lines.append("    return np.array([")
+    for c in coefs:
+        lines.append(f"        {_code(c)} * one,")
+    lines.append("    ])")
+    lines.append("")
+    lines.append("")
+    return lines
+
+
+def _flow_inputs(aero: dict, jet_names: set) -> list[str]:
+    """The assignments of the jets (from ``J``) and parameters (from ``p``) the section
+    kinematics use."""
+    syms = sorted(
+        {str(s) for e in aero.values() for s in e.free_symbols} - {"mu", "spsi", "cpsi", "lam"}
+    )
+    return [f"    {name} = {'J' if name in jet_names else 'p'}[{name!r}]" for name in syms]
+
+
+def _kinematics_code(aero: dict, keys: tuple, jet_names: set) -> list[str]:
+    """``aero_kinematics(J, p, mu, spsi, cpsi, lam)``: the section velocities from the jets
+    (common subexpressions eliminated)."""
+    lines = ["def aero_kinematics(J, p, mu, spsi, cpsi, lam):"]
+    lines.append(f'    """{", ".join(keys)} from the jets ``J`` (mapping jet name -> array)."""')
+    lines += _flow_inputs(aero, jet_names)
+    subs, reduced = sp.cse([aero[k] for k in keys], optimizations="basic")
+    for sym, expr in subs:
+        lines.append(f"    {sym} = {_code(expr)}")
+    for key, expr in zip(keys, reduced, strict=True):
+        lines.append(f"    {key} = {_code(expr)}")
+    lines.append(f"    return {', '.join(keys)}")
+    lines.append("")
+    lines.append("")
+    return lines
+
+
+def _kinematics_jacobian_code(aero: dict, keys: tuple, jets_used: list, jet_names: set) -> list:
+    """``aero_kinematics_jacobian(J, p, mu, spsi, cpsi, lam)``: each velocity's derivatives
+    by the jets it depends on."""
+    lines = ["def aero_kinematics_jacobian(J, p, mu, spsi, cpsi, lam):"]
+    lines.append(
+        '    """{flow velocity: {jet: d velocity / d jet}} (each a polynomial in the jets)."""'
+    )
+    lines += _flow_inputs(aero, jet_names)
+    lines.append("    return {")
+    for key in keys:
+        parts = []
+        for js in jets_used:
+            dexpr = sp.expand(sp.diff(aero[key], js))
+            if dexpr != 0:
+                parts.append(f"{str(js)!r}: {_code(dexpr)}")
+        lines.append(f"        {key!r}: {{{', '.join(parts)}}},")
+    lines.append("    }")
+    lines.append("")
+    lines.append("")
+    return lines
 
 
 def _projection_code(name: str, doc: str, proj: dict) -> list[str]:

@@ -31,11 +31,13 @@ sign of the blade's G (the equations are G = 0): the force the blade exerts on t
 
 from __future__ import annotations
 
+from types import SimpleNamespace
 from typing import Any
 
 import attrs
 import numpy as np
 
+from rotorlab.blade.base import _cache_of
 from rotorlab.equations import _generated_hub as gh
 from rotorlab.equations.galerkin import _triple, galerkin_tensors
 
@@ -87,8 +89,6 @@ _HUB_PREFIXES = {f + "_" for f in HUB_COORDINATES}
 def _coupling_tables() -> Any:
     """The hub tables without the blade-only terms (terms of the blade's equations that
     hold no hub jet are the blade's own assembly's; with a hub at rest they are all it has)."""
-    from types import SimpleNamespace
-
     hub_tests = {f"{f}0" for f in HUB_COORDINATES}
     local = {
         te: terms if te in hub_tests else [t for t in terms if _has_hub_jet(t[1])]
@@ -107,6 +107,7 @@ def _sparse_quadratic(Qt: np.ndarray) -> Any:
     """Q (r, ne, 3 ne, 3 ne) as a sparse matrix, rows (r, k) x columns (i, j), so that
     Q_z[m, i, j] = sum_{r,k} a_r(psi_m) Q[r, i, j, k] z_k[m] is one sparse product (the
     coupling terms fill ~0.4 % of Q)."""
+    # start-up: scipy.sparse (~0.1 s) only when a hub is coupled
     from scipy import sparse
 
     r, ne, nz = Qt.shape[0], Qt.shape[1], Qt.shape[2]
@@ -177,8 +178,6 @@ class HubAssembly:
     def _build_structure(self) -> None:
         """The structural-inertial tensors of the hub-extended weak form, shared (per blade,
         modes, coupling, spin and quadrature) like the assembly's own."""
-        from rotorlab.blade.base import _cache_of
-
         a = self.assembly
         key = a.structure_key("equations.hub_structure")
         cache = _cache_of(a.blade)

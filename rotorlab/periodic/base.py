@@ -18,12 +18,15 @@ the two hooks.
 
 from __future__ import annotations
 
+import functools
 from abc import ABC, abstractmethod
 from typing import Any, ClassVar
 
+import numpy as np
+
 from rotorlab._fields import option_values
 from rotorlab._threads import with_limited_blas
-from rotorlab.errors import InputError
+from rotorlab.errors import ConvergenceError, InputError
 from rotorlab.periodic.floquet import FloquetResult
 from rotorlab.periodic.response import PeriodicResponse
 from rotorlab.periodic.system import LinearPeriodicSystem
@@ -39,11 +42,6 @@ def _guarded(func: Any) -> Any:
     :class:`~rotorlab.errors.ConvergenceError` naming the solver; a Floquet result with a
     non-finite exponent (a multiplier that under- or overflowed) or a response that is
     not finite is a ConvergenceError saying so."""
-    import functools
-
-    import numpy as np
-
-    from rotorlab.errors import ConvergenceError
 
     @functools.wraps(func)
     def hook(self: Any, system: Any, *args: Any, **kwargs: Any) -> Any:

@@ -189,6 +189,7 @@ def match_multipliers(a: Any, b: Any) -> np.ndarray:
     Useful for comparing the multipliers of two solvers, whose sorting may differ when
     real parts tie to rounding.
     """
+    # start-up: scipy.optimize (~0.2 s) only when multipliers are matched
     from scipy.optimize import linear_sum_assignment
 
     a = np.asarray(a, dtype=complex).ravel()

@@ -251,6 +251,7 @@ class HarmonicBalanceSolver(PeriodicSolver):
         )
 
     def periodic_response(self, system: LinearPeriodicSystem) -> PeriodicResponse:
+        # start-up: scipy.linalg (~0.1 s) only when this solver runs
         from scipy.linalg import LinAlgWarning, get_lapack_funcs, lu_factor, lu_solve
 
         system = self._check_system(system)
@@ -304,6 +305,7 @@ class HarmonicBalanceSolver(PeriodicSolver):
 def _round_off(M: np.ndarray) -> np.ndarray:
     """Mask of the entries of ``M`` below eps ||B|| in its balanced form B = D^-1 M D
     (LAPACK's diagonal scaling, ``scipy.linalg.matrix_balance``)."""
+    # start-up: scipy.linalg (~0.1 s) only when this solver runs
     from scipy.linalg import get_lapack_funcs
 
     absm = np.abs(M)

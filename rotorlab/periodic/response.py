@@ -74,6 +74,7 @@ def spline_interpolant(
     psi: np.ndarray, q: np.ndarray, period: float
 ) -> Callable[[np.ndarray], np.ndarray]:
     """Periodic cubic spline through ``(psi, q)``."""
+    # start-up: scipy.interpolate only for a spline interpolant
     from scipy.interpolate import CubicSpline
 
     x = np.append(psi, psi[0] + period)

@@ -133,6 +133,7 @@ def _rk4() -> ButcherTableau:
 
 
 def _dop853() -> ButcherTableau:
+    # length: a data table -- the a, b, c of the 12 stages to 30 digits, as published.
     # Eighth-order propagating formula of DOP853 (Hairer, Norsett and Wanner 1993; Prince
     # and Dormand 1981), stages 1-12, coefficients to 30 digits as published with DOP853.
     a = np.zeros((12, 12))
@@ -304,6 +305,8 @@ def rk_step_maps(
         ``block_steps``, ``max_step_norm`` (``h max_k ||A(psi_k)||_1`` over the step starts,
         an upper bound of ``h |lambda(A)|`` there) and ``psi_max_step_norm`` (where).
     """
+    # length: 32 of its lines are the numpydoc docstring; the rest is one blocked kernel
+    # whose buffers, stage tables and kinematic-row runs are shared by its two loops
     N, n, T = steps, system.n, system.period
     h = T / N
     s = tableau.stages

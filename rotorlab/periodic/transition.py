@@ -132,6 +132,8 @@ def rk_gill_response(
         that would do.
     SingularPeriodicSystemError, ConvergenceError
     """
+    # length: 37 of the function's lines are the numpydoc docstring (the march is
+    # _march_periods, the forcing check _forcing_columns)
     if not isinstance(system, LinearPeriodicSystem):
         raise InputError(f"system must be a LinearPeriodicSystem, got {system!r}")
     M = check_int("steps", steps, minimum=1)
@@ -148,15 +150,7 @@ def rk_gill_response(
     h = T / M
     grid = np.arange(2 * M) * (0.5 * h)
     Ag = system.A_grid(grid)
-    if forcing is None:
-        fg = system.f_grid(grid)
-    else:
-        fg = np.asarray(forcing(grid), dtype=float)
-        if fg.ndim != 3 or fg.shape[:2] != (grid.size, system.n):
-            raise InputError(
-                f"forcing evaluated on {grid.size} azimuths must have shape ({grid.size}, "
-                f"{system.n}, r), got {fg.shape}"
-            )
+    fg = system.f_grid(grid) if forcing is None else _forcing_columns(system, forcing, grid)
     A0, Am = Ag[0::2], Ag[1::2]
     f0, fm = fg[0::2], fg[1::2]
     norms = np.abs(A0).sum(axis=1).max(axis=-1)
@@ -182,6 +176,68 @@ def rk_gill_response(
         )
         q0 = np.linalg.solve(np.eye(system.n) - M_rk, p_rk)
         diagnostics["initial_condition"] = "consistent"
+    traj, diffs = _march_periods(
+        R,
+        r,
+        q0,
+        tol=tol,
+        max_periods=max_periods,
+        min_periods=min_periods,
+        method=method,
+        step_bound=diag_step,
+    )
+    diagnostics.update(periods=len(diffs), period_differences=diffs)
+    check_finite_result(method, q=traj)
+    if forcing is None:
+        dq = matvec(A0, traj) + f0
+        out = traj.copy()
+    else:  # the columns' responses side by side, (M, n r)
+        dq = (A0 @ traj + f0).reshape(M, -1)
+        out = traj.reshape(M, -1).copy()
+        diagnostics["forcing_columns"] = int(fg.shape[-1])
+    psi = grid[0::2]
+    return PeriodicResponse(
+        psi=psi,
+        q=out,
+        period=T,
+        method=method,
+        interpolant=hermite_interpolant(psi, out.copy(), dq, T),
+        diagnostics=diagnostics,
+    )
+
+
+def _forcing_columns(system: LinearPeriodicSystem, forcing: Any, grid: np.ndarray) -> np.ndarray:
+    """``forcing(grid)`` checked to be ``(m, n, r)`` (:func:`rk_gill_response`)."""
+    fg = np.asarray(forcing(grid), dtype=float)
+    if fg.ndim != 3 or fg.shape[:2] != (grid.size, system.n):
+        raise InputError(
+            f"forcing evaluated on {grid.size} azimuths must have shape ({grid.size}, "
+            f"{system.n}, r), got {fg.shape}"
+        )
+    return fg
+
+
+def _march_periods(
+    R: np.ndarray,
+    r: np.ndarray,
+    q0: np.ndarray,
+    *,
+    tol: float,
+    max_periods: int,
+    min_periods: int,
+    method: str,
+    step_bound: float,
+) -> tuple[np.ndarray, list[float]]:
+    """March ``q_{j+1} = R_j q_j + r_j`` period after period from ``q0`` until successive
+    periods agree to ``tol`` (relative to max |q|): the last period's states ``(M, ...)``
+    and the relative differences of every period.
+
+    Raises
+    ------
+    ConvergenceError
+        A non-finite march (overflow), or no agreement in ``max_periods``.
+    """
+    M = R.shape[0]
     q = np.asarray(q0, dtype=float).copy()
     diffs: list[float] = []
     traj = np.empty((M,) + q.shape)
@@ -198,29 +254,12 @@ def rk_gill_response(
             raise ConvergenceError(
                 f"{method}: the marched response is not finite after {period} period(s) "
                 "(overflow): the system is unstable or too stiff for the step "
-                f"(response_steps = {M}, h rho(A) <= {diag_step:.3g})",
+                f"(response_steps = {M}, h rho(A) <= {step_bound:.3g})",
                 period_differences=diffs,
                 response_steps=M,
             )
         if period >= min_periods and rel <= tol:
-            diagnostics.update(periods=period, period_differences=diffs)
-            check_finite_result(method, q=traj)
-            if forcing is None:
-                dq = matvec(A0, traj) + f0
-                out = traj.copy()
-            else:  # the columns' responses side by side, (M, n r)
-                dq = (A0 @ traj + f0).reshape(M, -1)
-                out = traj.reshape(M, -1).copy()
-                diagnostics["forcing_columns"] = int(fg.shape[-1])
-            psi = grid[0::2]
-            return PeriodicResponse(
-                psi=psi,
-                q=out,
-                period=T,
-                method=method,
-                interpolant=hermite_interpolant(psi, out.copy(), dq, T),
-                diagnostics=diagnostics,
-            )
+            return traj, diffs
     raise ConvergenceError(
         f"{method}: the periodic response did not converge in {len(diffs)} periods: relative "
         f"period-to-period differences max|q(kT) - q((k-1)T)| / max|q| = "

@@ -63,6 +63,16 @@ PITCH_LIMIT = float(np.radians(30.0))
 DEFLECTION_LIMIT = 0.2
 
 
+def _newton_step(Js: np.ndarray, r: np.ndarray, rs: np.ndarray, xs: np.ndarray):
+    """The quasi-Newton step ``-Js^-1 (r / rs)`` in the unknowns' units, or None when the
+    scaled Jacobian is singular or the step is not finite."""
+    try:
+        dz = -np.linalg.solve(Js, r / rs) * xs
+    except np.linalg.LinAlgError:
+        return None
+    return dz if np.all(np.isfinite(dz)) else None
+
+
 @attrs.frozen(kw_only=True)
 class TrimContext:
     """What a procedure needs: the model and the case's rotor and flight parameters."""
@@ -254,17 +264,7 @@ class TrimProcedure(ABC):
         """
         self.check(ctx)
         xs, rs = self.scales(ctx)
-        z = np.asarray(self.initial_guess(ctx) if start is None else start, dtype=float)
-        r, controls, loads = self.evaluate(ctx, z)
-        missing = [k for k in CONTROL_KEYS if k not in controls]
-        if missing:
-            raise PluginError(
-                f"trim procedure {self.name!r}: evaluate() returned controls without "
-                f"{', '.join(missing)} (the controls dict has the keys {CONTROL_KEYS})",
-                missing=missing,
-            )
-        if not np.all(np.isfinite(r)):
-            raise self._fail("the starting point gives non-finite residuals", ctx, z, r, 0)
+        z, r, controls, loads = self._start(ctx, start)
         cond = float("nan")
         it = 0
         history = [float(np.max(np.abs(r)))]
@@ -284,49 +284,17 @@ class TrimProcedure(ABC):
             it += 1
             dz = None
             if Js is not None:  # a Broyden update: solve, or refresh if it is singular
-                try:
-                    dz = -np.linalg.solve(Js, r / rs) * xs
-                except np.linalg.LinAlgError:
-                    dz = None
-                if dz is None or not np.all(np.isfinite(dz)):
-                    Js, dz = None, None
+                dz = _newton_step(Js, r, rs, xs)
+                if dz is None:
+                    Js = None
             if Js is None:
-                J = self._jacobian(ctx, z, xs, r)
+                Js, cond = self._scaled_jacobian(ctx, z, xs, rs, r, it)
                 evaluations += z.size
                 jacobians += 1
-                Js = J * xs[None, :] / rs[:, None]
-                try:
-                    u, sv, vt = np.linalg.svd(Js)
-                except np.linalg.LinAlgError:  # pragma: no cover - non-finite Jacobian
-                    raise self._fail("the Jacobian is not finite", ctx, z, r, it) from None
-                cond = float(sv[0] / sv[-1]) if sv[-1] > 0 else float("inf")
-                if not np.isfinite(cond) or cond > 1e12:
-                    eqs = [self.equation_names[i] for i in np.argsort(-np.abs(u[:, -1]))[:2]]
-                    unk = [self.unknown_names[i] for i in np.argsort(-np.abs(vt[-1]))[:2]]
-                    raise self._fail(
-                        f"the trim Jacobian is singular (condition number {cond:.2e}): the "
-                        f"equations {eqs} do not determine the unknowns {unk}",
-                        ctx,
-                        z,
-                        r,
-                        it,
-                        condition_number=cond,
-                    )
                 dz = -np.linalg.solve(Js, r / rs) * xs
+            t, ok, z_new, r_new, c_new, l_new, used = self._line_search(ctx, z, dz, r, rs, it)
+            evaluations += used
             norm0 = np.linalg.norm(r / rs)
-            t = 1.0
-            while True:
-                z_new = z + t * dz
-                r_new, c_new, l_new = self.evaluate(ctx, z_new)
-                evaluations += 1
-                ok = np.all(np.isfinite(r_new))
-                if ok and np.linalg.norm(r_new / rs) <= (1.0 - 1e-4 * t) * norm0:
-                    break
-                if t < 1.0 / 64.0:
-                    if not ok:
-                        raise self._fail("the Newton step left the valid range", ctx, z, r, it)
-                    break
-                t *= 0.5
             if t == 1.0 and ok and np.linalg.norm(r_new / rs) <= 0.5 * norm0:
                 # Broyden's update of the scaled Jacobian with the step just taken
                 step = (z_new - z) / xs
@@ -340,11 +308,8 @@ class TrimProcedure(ABC):
             # one more quasi-Newton step past the tolerance (one evaluation): Broyden's
             # iterates converge superlinearly, so it lands well inside it, as a full Newton
             # step would; kept only if it lowers the residual
-            try:
-                dz = -np.linalg.solve(Js, r / rs) * xs
-            except np.linalg.LinAlgError:
-                dz = None
-            if dz is not None and np.all(np.isfinite(dz)):
+            dz = _newton_step(Js, r, rs, xs)
+            if dz is not None:
                 r_new, c_new, l_new = self.evaluate(ctx, z + dz)
                 evaluations += 1
                 if np.all(np.isfinite(r_new)) and np.linalg.norm(r_new / rs) < np.linalg.norm(
@@ -378,3 +343,66 @@ class TrimProcedure(ABC):
                 "jacobians": jacobians,
             },
         )
+
+    def _start(self, ctx: TrimContext, start: np.ndarray | None):
+        """The starting unknowns (``start`` or :meth:`initial_guess`) and their residuals,
+        controls and loads, checked (the controls' keys, finite residuals)."""
+        z = np.asarray(self.initial_guess(ctx) if start is None else start, dtype=float)
+        r, controls, loads = self.evaluate(ctx, z)
+        missing = [k for k in CONTROL_KEYS if k not in controls]
+        if missing:
+            raise PluginError(
+                f"trim procedure {self.name!r}: evaluate() returned controls without "
+                f"{', '.join(missing)} (the controls dict has the keys {CONTROL_KEYS})",
+                missing=missing,
+            )
+        if not np.all(np.isfinite(r)):
+            raise self._fail("the starting point gives non-finite residuals", ctx, z, r, 0)
+        return z, r, controls, loads
+
+    def _scaled_jacobian(self, ctx, z, xs, rs, r, it) -> tuple[np.ndarray, float]:
+        """The finite-difference Jacobian in scaled variables and its condition number;
+        a singular (or non-finite) one raises, naming the equations and unknowns of its
+        smallest singular vectors."""
+        J = self._jacobian(ctx, z, xs, r)
+        Js = J * xs[None, :] / rs[:, None]
+        try:
+            u, sv, vt = np.linalg.svd(Js)
+        except np.linalg.LinAlgError:  # pragma: no cover - non-finite Jacobian
+            raise self._fail("the Jacobian is not finite", ctx, z, r, it) from None
+        cond = float(sv[0] / sv[-1]) if sv[-1] > 0 else float("inf")
+        if not np.isfinite(cond) or cond > 1e12:
+            eqs = [self.equation_names[i] for i in np.argsort(-np.abs(u[:, -1]))[:2]]
+            unk = [self.unknown_names[i] for i in np.argsort(-np.abs(vt[-1]))[:2]]
+            raise self._fail(
+                f"the trim Jacobian is singular (condition number {cond:.2e}): the "
+                f"equations {eqs} do not determine the unknowns {unk}",
+                ctx,
+                z,
+                r,
+                it,
+                condition_number=cond,
+            )
+        return Js, cond
+
+    def _line_search(self, ctx, z, dz, r, rs, it):
+        """Backtracking on the scaled residual norm: the step ``t dz`` (t = 1, 1/2, ...
+        1/64) that lowers it by the Armijo factor, or the last tried; returns t, whether
+        its residuals are finite, the new unknowns, residuals, controls and loads, and
+        the evaluations used.  A non-finite last try raises."""
+        norm0 = np.linalg.norm(r / rs)
+        t = 1.0
+        used = 0
+        while True:
+            z_new = z + t * dz
+            r_new, c_new, l_new = self.evaluate(ctx, z_new)
+            used += 1
+            ok = np.all(np.isfinite(r_new))
+            if ok and np.linalg.norm(r_new / rs) <= (1.0 - 1e-4 * t) * norm0:
+                break
+            if t < 1.0 / 64.0:
+                if not ok:
+                    raise self._fail("the Newton step left the valid range", ctx, z, r, it)
+                break
+            t *= 0.5
+        return t, ok, z_new, r_new, c_new, l_new, used

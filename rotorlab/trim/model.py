@@ -44,9 +44,11 @@ from rotorlab.aero.base import (
 from rotorlab.aero.geometry import SpanGeometry
 from rotorlab.aero.pitch import PitchSchedule
 from rotorlab.aero.quadrature import SpanQuadrature, span_quadrature
-from rotorlab.errors import InputError, SingularPeriodicSystemError, TrimError
+from rotorlab.errors import InputError, PluginError, SingularPeriodicSystemError, TrimError
 from rotorlab.inflow.base import InflowModel, InflowState
+from rotorlab.periodic.system import LinearPeriodicSystem
 from rotorlab.trim.modes import FlapMode
+from rotorlab.trim.nonlinear import solve_flap_collocation
 
 __all__ = ["RotorLoads", "TrimModel"]
 
@@ -76,8 +78,6 @@ def probe_affine_lift(aero: Aerodynamics) -> bool:
         When the declaration is false, naming the input and the deviation found: the
         trim's superposition of unit responses would be silently wrong.
     """
-    from rotorlab.errors import PluginError
-
     x = np.array([0.3, 0.6, 0.9, 0.95])
     U_T = np.array([0.5, 0.9, -0.2, 1.2])
     base = dict(x=x, U_T=U_T, U_P=0.05, theta=0.1, theta_dot=0.02, semichord=0.03)
@@ -289,6 +289,7 @@ class TrimModel:
         #: the aerodynamic states (None for a model without)
         self.states = None
         if with_states:
+            # start-up: trim.states imports scipy.linalg, needed only by models with states
             from rotorlab.trim.states import TrimStates
 
             self.states = TrimStates(self, aero_stations)
@@ -438,8 +439,6 @@ class TrimModel:
     def flap_system(self, u: np.ndarray | None = None):
         """The periodic flap system q' = A q + f; with ``u`` (7,) the forced 2-state system,
         without it the 14-state block system of the seven unit forcings."""
-        from rotorlab.periodic import LinearPeriodicSystem
-
         nu2 = self.mode.frequency**2
         c = self.load_factor / self.M
         coeffs = self._coefficients
@@ -550,8 +549,6 @@ class TrimModel:
         """The homogeneous 2-state flap system and the forcing of the seven unit controls
         as columns, ``forcing(psi) -> (m, 2, 7)`` (the 14-state system of
         :meth:`flap_system` is these seven systems side by side)."""
-        from rotorlab.periodic import LinearPeriodicSystem
-
         c = self.load_factor / self.M
         coeffs = self._coefficients
         A = self._flap_matrix()
@@ -585,8 +582,6 @@ class TrimModel:
     def _nonlinear_flap(self, theta_pitch, theta_rate, inflow) -> tuple[np.ndarray, np.ndarray]:
         """g, g' on the grid for the given pitch and inflow arrays (shape of the quadrature
         nodes), from the model's actual loads (Newton on the Fourier collocation)."""
-        from rotorlab.trim.nonlinear import solve_flap_collocation
-
         weight = self._eta * self._geo.chord_ratio
 
         def generalised_load(g: np.ndarray, g_dot: np.ndarray) -> np.ndarray:
