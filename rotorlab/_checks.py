@@ -39,6 +39,8 @@ def check_finite(name: str, value: Any) -> np.ndarray:
 
 def check_scalar(name: str, value: Any) -> float:
     """Return ``value`` as a finite float."""
+    if type(value) is float and math.isfinite(value):  # the common case, without numpy
+        return value
     arr = check_finite(name, value)
     if arr.ndim != 0:
         raise InputError(f"{name} must be a scalar, got an array of shape {arr.shape}")

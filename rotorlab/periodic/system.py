@@ -582,12 +582,25 @@ class LinearPeriodicSystem:
         )
 
     def homogeneous(self) -> LinearPeriodicSystem:
-        """The homogeneous system ``q' = A q`` (forcing removed)."""
+        """The homogeneous system ``q' = A q`` (forcing removed): itself when it has no
+        forcing; a Fourier system shares its (already checked) coefficients of ``A``."""
         fo = self._fourier
         if fo is not None:
-            return LinearPeriodicSystem.from_cos_sin(
-                fo["A0"], fo["Ac"], fo["As"], period=self.period, name=self.name
-            )
+            if not self.is_forced:
+                return self
+            out = LinearPeriodicSystem.__new__(LinearPeriodicSystem)
+            out.period, out.omega, out.name, out.n = self.period, self.omega, self.name, self.n
+            out._vectorized, out._A, out._f, out._f_const = True, None, None, None
+            f_rows = np.zeros((1, self.n))
+            out._fourier = {
+                **{key: fo[key] for key in ("A0", "Ac", "As", "A_rows")},
+                "f0": f_rows[0],
+                "fc": f_rows[1:1],
+                "fs": f_rows[1:],
+                "f_rows": f_rows,
+            }
+            out.is_forced = False
+            return out
         return LinearPeriodicSystem(
             self._A, None, self.period, vectorized=self._vectorized, name=self.name
         )

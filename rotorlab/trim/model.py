@@ -703,14 +703,16 @@ class TrimModel:
         if not batch:
             T, H, Y, Qt, Mf = (v[None] for v in (T, H, Y, Qt, Mf))
             g, g_dot, state = g[None], g_dot[None], [state]
+        # the azimuthal means of every control's six integrands at once (row by row)
+        means = k * np.stack([T, H, Y, Qt, Mf * c, Mf * s]).mean(axis=-1)  # (6, controls)
         out = [
             RotorLoads(
-                C_T=float(k * T[i].mean()),
-                C_H=float(k * H[i].mean()),
-                C_Y=float(k * Y[i].mean()),
-                C_Q=float(k * Qt[i].mean()),
-                C_Mp=float(k * (Mf[i] * c).mean()),
-                C_Mr=float(k * (Mf[i] * s).mean()),
+                C_T=float(means[0, i]),
+                C_H=float(means[1, i]),
+                C_Y=float(means[2, i]),
+                C_Q=float(means[3, i]),
+                C_Mp=float(means[4, i]),
+                C_Mr=float(means[5, i]),
                 g=g[i],
                 g_dot=g_dot[i],
                 inflow=state[i],
