@@ -131,9 +131,12 @@ class BladeFlapMode(FlapMode):
         # Chebyshev interpolants (degree 48 on [0, 1]) of eta, eta', eta'' from the blade's
         # exact shapes: the mode is a combination of cantilever modes (entire functions),
         # so the interpolants agree with them to ~1e-13 and are ~50x cheaper to evaluate.
-        self._cheb = [
-            Chebyshev.interpolate(self._exact(d), deg=48, domain=[0.0, 1.0]) for d in (0, 1, 2)
-        ]
+        # The trailing coefficients below 1e-14 of the largest (the rounding plateau,
+        # degree ~25 on: they change the values by ~1e-13) are dropped, halving the cost.
+        self._cheb = []
+        for d in (0, 1, 2):
+            cheb = Chebyshev.interpolate(self._exact(d), deg=48, domain=[0.0, 1.0])
+            self._cheb.append(cheb.trim(1e-14 * float(np.max(np.abs(cheb.coef)))))
 
     def _exact(self, d: int):
         def f(x: np.ndarray) -> np.ndarray:
