@@ -6,7 +6,8 @@ with the case written to a file (``CaseFile.from_objects(...).to_toml()``);
 ``rotorlab stability`` with the same case given as flags on the shipped base case; and
 ``rotorlab sweep --case FILE`` (one point).  The drawn case varies every part a door can
 name (aerodynamics, inflow, procedure, model, solver, the trim's solver), their options,
-the mode counts and basis, k, the Fourier samples, a blade value and the advance ratio.
+the mode counts and basis, k, the Fourier samples, a blade value, the advance ratio and
+the trim's numerical settings (``n_psi``, ``span_points``).
 
 Nothing here compares rotorlab with its own earlier output: each door must equal the
 others exactly, which is what "one case, one answer" means.  A second test writes every
@@ -81,6 +82,7 @@ CASES = st.fixed_dictionaries(
         "samples": st.sampled_from([0, 32]),
         "chord": st.sampled_from([None, 0.05]),
         "trim_solver": st.sampled_from([None, "harmonic-balance"]),
+        "trim_numerics": st.sampled_from([{}, {"n_psi": 12}, {"span_points": (5, 10, 4)}]),
     }
 )
 
@@ -92,6 +94,8 @@ def _opts(part: dict) -> dict:
 def _python(d: dict):
     """The Python door."""
     overrides = {"mu": d["mu"]}
+    trim = {"solver": d["trim_solver"]} if d["trim_solver"] else {}
+    trim.update(d["trim_numerics"])  # n_psi, span_points: TrimSettings' fields
     if d["chord"] is not None:
         overrides["chord"] = d["chord"]
     return Analysis(
@@ -109,7 +113,7 @@ def _python(d: dict):
         solver_options=_opts(d["solver"]),
         k=d["k"],
         samples=d["samples"] or None,
-        trim_options={"solver": d["trim_solver"]} if d["trim_solver"] else None,
+        trim_options=trim or None,
         **overrides,
     )
 
@@ -136,6 +140,9 @@ def _flags(d: dict) -> list[str]:
         args += ["--set", f"chord={d['chord']}"]
     if d["trim_solver"]:
         args += ["--trim-solver", d["trim_solver"]]
+    for key, value in d["trim_numerics"].items():  # the trim's numerical settings
+        flag = {"n_psi": "--trim-n-psi", "span_points": "--trim-span-points"}[key]
+        args += [flag, ",".join(map(str, value)) if isinstance(value, tuple) else str(value)]
     return args
 
 

@@ -15,7 +15,9 @@ blade         ``--blade NAME|CSV``, ``--blade-option KEY=VALUE``
 aerodynamics  ``--aero NAME``, ``--aero-option KEY=VALUE``
 inflow        ``--inflow NAME``, ``--inflow-option KEY=VALUE``
 procedure     ``--procedure NAME``, ``--procedure-option KEY=VALUE``
-trim solver   ``--trim-solver NAME``, ``--trim-solver-option KEY=VALUE``, ``--rigid-flap NU``
+trim solver   ``--trim-solver NAME``, ``--trim-solver-option KEY=VALUE``, ``--rigid-flap NU``,
+              ``--trim-n-psi``, ``--trim-span-points``, ``--trim-harmonics``,
+              ``--trim-aero-stations`` (the trim's numerical settings)
 model         ``--model NAME``, ``--model-option KEY=VALUE``, ``--modes``, ``--basis``
 solver        ``--solver NAME``, ``--solver-option KEY=VALUE``, ``--samples``
 analysis      ``--k``, ``--tol``, ``--max-iter``
@@ -208,6 +210,38 @@ def _steps() -> dict[str, list[Flag]]:
                 "trim with a rigid flap mode (eta = x) of frequency NU, per rev",
                 lambda v: {"trim.rigid_flap": _one(v, "--rigid-flap")},
                 metavar="NU",
+            ),
+            # the trim's numerical settings: TrimSettings' fields = the case file's [trim]
+            # keys (its iteration's tolerances are the procedure's: --procedure-option tol=)
+            Flag(
+                "--trim-n-psi",
+                "trim_n_psi",
+                "azimuths of the trim's load integrals ([trim] n_psi)",
+                lambda v: {"trim.n_psi": _one(v, "--trim-n-psi", int)},
+                metavar="N",
+            ),
+            Flag(
+                "--trim-span-points",
+                "trim_span_points",
+                "Gauss points of the trim's span integrals on the reversed-flow, main and tip "
+                "pieces, e.g. 8,16,6 ([trim] span_points)",
+                lambda v: {"trim.span_points": parse_ints(v, "--trim-span-points")},
+                metavar="R,M,T",
+            ),
+            Flag(
+                "--trim-harmonics",
+                "trim_harmonics",
+                "harmonics of the flap response the trim reports ([trim] n_harmonics)",
+                lambda v: {"trim.n_harmonics": _one(v, "--trim-harmonics", int)},
+                metavar="N",
+            ),
+            Flag(
+                "--trim-aero-stations",
+                "trim_aero_stations",
+                "span stations at which an aerodynamics with states carries them in the trim "
+                "([trim] aero_stations)",
+                lambda v: {"trim.aero_stations": _one(v, "--trim-aero-stations", int)},
+                metavar="N",
             ),
         ],
         "model": [
