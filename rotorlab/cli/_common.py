@@ -223,7 +223,7 @@ def check_output_path(path: str | None, option: str) -> Path | None:
         )
     suffix = p.suffix.lower().lstrip(".")
     if suffix:
-        from matplotlib.backend_bases import FigureCanvasBase
+        from matplotlib.backend_bases import FigureCanvasBase  # start-up: matplotlib
 
         formats = FigureCanvasBase.get_supported_filetypes()
         if suffix not in formats:

@@ -35,8 +35,9 @@ from typing import Any
 
 import attrs
 
-from rotorlab.cli._common import parse_ints, parse_set, parse_value
+from rotorlab.cli._common import parse_ints, parse_options, parse_set, parse_value
 from rotorlab.errors import InputError
+from rotorlab.registry import get_registry
 
 __all__ = ["CASE_HELP", "STEPS", "add_case_option", "add_steps", "case_changes", "case_from_args"]
 
@@ -49,8 +50,6 @@ CASE_HELP = (
 def _names(group: str) -> str:
     """The installed names of a part group, for a help text (read from the package
     metadata; nothing is imported)."""
-    from rotorlab.registry import get_registry
-
     return ", ".join(get_registry(group).names())
 
 
@@ -110,6 +109,7 @@ def _steps() -> dict[str, list[Flag]]:
     """Every flag of every step: one declaration table (long because it is the whole list
     of the command line's flags, each with its help and its change of the case; splitting
     it would scatter the one place a flag is declared)."""
+    # over 100 lines by design: one table literal, a Flag per command-line flag (issue 13)
     kv = "KEY=VALUE"
     return {
         "blade": [
@@ -437,8 +437,6 @@ def add_steps(
 def case_changes(args: argparse.Namespace, names: Iterable[str]) -> dict[str, Any]:
     """The changes of the case data the flags of ``args`` ask for (parts first, then
     options and values, then ``--set``), in the form of :meth:`CaseFile.with_values`."""
-    from rotorlab.cli._common import parse_options
-
     table = steps()
     ordered: list[tuple[int, dict[str, Any]]] = []
     for name in names:
@@ -463,7 +461,7 @@ def case_from_args(
     """The :class:`~rotorlab.cases.CaseFile` of ``--case`` (default soft-inplane) with the
     flags of the steps ``names`` (and ``extra`` changes) applied, validated.  A part's
     option that could not be carried is printed as a note by the command."""
-    from rotorlab import cases
+    from rotorlab import cases  # start-up: rotorlab.cases (the parts, the schema); not for --help
 
     cf = cases.load(getattr(args, "case", None) or "soft-inplane")
     changes = case_changes(args, list(names))

@@ -65,7 +65,7 @@ def _summary(cf) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``rotorlab case``; returns the exit status."""
-    from rotorlab import cases
+    from rotorlab import cases  # start-up: rotorlab.cases (the parts, the schema); not for --help
 
     if args.action == "list":
         for name in cases.available():

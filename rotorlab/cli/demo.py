@@ -20,13 +20,20 @@ from typing import Any
 
 import numpy as np
 
+from rotorlab._checks import check_int, check_positive, check_range
+from rotorlab.cli._common import (
+    DEFAULT_MAX_POINTS,
+    check_output_path,
+    check_points,
+    finite_float,
+    parse_options,
+)
 from rotorlab.plotting import save_figure
+from rotorlab.plotting.floquet import plot_exponents
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``rotorlab demo``."""
-    from rotorlab.cli._common import DEFAULT_MAX_POINTS, finite_float
-
     parser.add_argument("--lock-number", type=finite_float, default=5.5, help="gamma (default 5.5)")
     parser.add_argument(
         "--nu", type=finite_float, default=1.125, help="rotating flap frequency, per rev (1.125)"
@@ -65,6 +72,7 @@ def flap_exponents(
     lock_number: float, nu: float, mus: np.ndarray, solver: str, **options: Any
 ) -> np.ndarray:
     """The flap exponent (upper half plane, frequency near nu) for each advance ratio."""
+    # start-up: rotorlab.periodic (the solvers and their registry); not for --help
     from rotorlab.periodic import get_solver
     from rotorlab.periodic.examples import rigid_flap
 
@@ -81,9 +89,6 @@ def flap_exponents(
 
 def run(args: argparse.Namespace) -> int:
     """Print the exponent table and save the plot."""
-    from rotorlab._checks import check_int, check_positive, check_range
-    from rotorlab.cli._common import check_output_path, check_points, parse_options
-
     gamma = check_positive("lock_number", args.lock_number, allow_zero=True)
     nu = check_positive("nu", args.nu)
     mu_max = check_range("mu_max", args.mu_max, 0.0, 1.0)
@@ -91,8 +96,8 @@ def run(args: argparse.Namespace) -> int:
     check_points(n, f"--points {n}", check_int("--max-points", args.max_points, minimum=2))
     check_output_path(args.plot, "--plot")
     options = parse_options(args.solver_options, "--solver-option")
-    if args.solver is None:  # imported here: rotorlab.periodic costs 0.13 s of --help
-        from rotorlab.periodic import DEFAULT_SOLVER
+    if args.solver is None:
+        from rotorlab.periodic import DEFAULT_SOLVER  # start-up: rotorlab.periodic
 
         args.solver = DEFAULT_SOLVER
     mus = np.linspace(0.0, mu_max, n)
@@ -108,12 +113,10 @@ def run(args: argparse.Namespace) -> int:
     for mu, a, b in zip(mus, main, check, strict=True):
         print(f"{mu:6.3f} {a.real:28.8f} {a.imag:10.6f} {abs(a - b):28.2e}")
     if args.plot:
-        import matplotlib
+        import matplotlib  # start-up: matplotlib, only for --plot
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-
-        from rotorlab.plotting.floquet import plot_exponents
 
         fig = plot_exponents(
             mus,

@@ -28,8 +28,11 @@ from typing import Any
 
 import numpy as np
 
+from rotorlab._checks import check_int
+from rotorlab._fields import option_values
 from rotorlab.cli._common import check_output_path
 from rotorlab.cli._flags import add_case_option, add_steps, case_from_args
+from rotorlab.cli.main import main as rotorlab_main
 from rotorlab.errors import InputError
 from rotorlab.plotting import save_figure
 
@@ -63,8 +66,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _report(cf: Any, shapes: int) -> dict[str, Any]:
-    from rotorlab._fields import option_values
-
     blade = cf.case.blade
     modes = cf.modes()
     out: dict[str, Any] = {
@@ -99,8 +100,6 @@ def _print_table(report: dict[str, Any], stream: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``rotorlab modes``; returns the exit status."""
-    from rotorlab._checks import check_int
-
     shapes = check_int("--shapes", args.shapes, minimum=0)
     if shapes == 1 or shapes > MAX_SHAPES:
         raise InputError(f"--shapes takes 2 .. {MAX_SHAPES} stations, got {shapes}")
@@ -108,6 +107,7 @@ def run(args: argparse.Namespace) -> int:
     cf = case_from_args(args, STEPS)
     report = _report(cf, shapes)
     if args.plot:
+        # start-up: rotorlab.plotting.modes imports rotorlab.blade (scipy); only for --plot
         from rotorlab.plotting.modes import plot_fan_diagram, plot_mode_shapes
 
         counts = cf.settings.counts
@@ -135,8 +135,6 @@ def run(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m rotorlab.cli.modes``: this sub-command on its own."""
-    from rotorlab.cli.main import main as rotorlab_main
-
     return rotorlab_main(["modes", *(sys.argv[1:] if argv is None else argv)])
 
 

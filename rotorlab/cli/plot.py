@@ -31,6 +31,7 @@ from pathlib import Path
 from rotorlab.cli._common import check_output_path, parse_ints
 from rotorlab.errors import InputError
 from rotorlab.plotting import save_figure
+from rotorlab.plotting.tables import FIGURES
 
 __all__ = ["add_arguments", "run"]
 
@@ -61,8 +62,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``rotorlab plot``; returns the exit status."""
+    # start-up: rotorlab.results (the cases; pandas on use); not for --help
     from rotorlab import results
-    from rotorlab.plotting.tables import FIGURES
 
     res = results.load(args.directory)
     figures = FIGURES[res.kind]

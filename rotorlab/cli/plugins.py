@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 
+from rotorlab.errors import PluginError
 from rotorlab.registry import registries
 
 
@@ -28,8 +29,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """List (and optionally load) every registered plugin; name clashes are reported with
     both distributions (exit status 1 when there is one, or when ``--check`` fails)."""
-    from rotorlab.errors import PluginError
-
     regs = registries()
     table = {group: reg.describe() for group, reg in regs.items()}
     clashes = {group: reg.clashes() for group, reg in regs.items()}

@@ -15,6 +15,7 @@ Examples::
 from __future__ import annotations
 
 import argparse
+import csv
 import sys
 from pathlib import Path
 
@@ -35,14 +36,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``rotorlab reproduce``; returns the exit status."""
-    import csv
-
-    import matplotlib
+    import matplotlib  # start-up: matplotlib; not for --help
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from rotorlab import reproduce
+    from rotorlab import reproduce  # start-up: the whole analysis (scipy); not for --help
 
     out = Path(args.out)
     if out.exists() and not out.is_dir():

@@ -22,9 +22,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 
+import numpy as np
+
+from rotorlab._checks import check_int
 from rotorlab.cli._common import check_output_path, parse_number
 from rotorlab.cli._flags import add_case_option, add_steps, case_from_args
+from rotorlab.errors import InputError
 from rotorlab.plotting import save_figure
 
 __all__ = ["STEPS", "add_arguments", "run"]
@@ -72,17 +77,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``rotorlab response``; returns the exit status."""
-    import numpy as np
-
-    from rotorlab._checks import check_int
+    # start-up: the analysis and the runner (scipy, the physics); not for --help
     from rotorlab.analysis import AnalysisResult
     from rotorlab.runner import response_harmonics, solve_response
 
     harmonics = check_int("--harmonics", args.harmonics, minimum=0)
     n_psi = check_int("--n-psi", args.n_psi, minimum=4)
     if harmonics > 64 or n_psi > 100_000:
-        from rotorlab.errors import InputError
-
         raise InputError("--harmonics is at most 64 and --n-psi at most 100000")
     check_output_path(args.plot, "--plot")
     point = {"mu": parse_number(args.mu, "--mu")} if args.mu is not None else None
@@ -138,7 +139,5 @@ def run(args: argparse.Namespace) -> int:
         )
         fig = result.plot(title=f"{cf.name}: converged response, mu = {tr.mu:g}")
         save_figure(fig, args.plot, dpi=120)
-        import sys
-
         print(f"saved {args.plot}", file=sys.stderr)
     return 0

@@ -40,7 +40,14 @@ import math
 import sys
 from typing import Any
 
-from rotorlab.cli._common import DEFAULT_MAX_POINTS, check_output_path, is_range, mu_values
+from rotorlab._checks import grid_count
+from rotorlab.cli._common import (
+    DEFAULT_MAX_POINTS,
+    check_output_path,
+    is_range,
+    mu_values,
+    parse_number,
+)
 from rotorlab.cli._flags import add_case_option, add_steps, case_from_args
 from rotorlab.errors import InputError
 from rotorlab.plotting import save_figure
@@ -182,9 +189,6 @@ def _analysis(args: argparse.Namespace, cf: Any) -> Any:
 def _speed_values(text: Any, max_points: int) -> list[float] | None:
     """The rotor speeds of ``--rotor-speed`` (over the case's): one value, ``a,b,c`` or
     ``START:STOP:STEP`` (the stop included when on the grid), each > 0; None when not given."""
-    from rotorlab._checks import grid_count
-    from rotorlab.cli._common import parse_number
-
     if text is None:
         return None
     t = str(text).strip()
@@ -274,7 +278,7 @@ def run(args: argparse.Namespace) -> int:
         return _sweep(args, cf, speeds, "rotor_speed")
     analysis = _analysis(args, cf)
     result = analysis.run(**({} if speeds is None else {"rotor_speed": speeds[0]}))
-    from rotorlab.analysis import RotorAnalysis
+    from rotorlab.analysis import RotorAnalysis  # start-up: the analysis (scipy); not for --help
 
     if isinstance(analysis, RotorAnalysis):
         if args.response:

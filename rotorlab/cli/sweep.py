@@ -28,6 +28,7 @@ error (exit status 1) and the sweep goes on.
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 import time
 from pathlib import Path
@@ -37,6 +38,7 @@ from rotorlab.cli._common import DEFAULT_MAX_POINTS, parse_spec
 from rotorlab.cli._flags import add_case_option, add_steps, case_from_args
 from rotorlab.errors import InputError
 from rotorlab.plotting import save_figure
+from rotorlab.plotting.tables import FIGURES
 
 __all__ = ["STEPS", "add_arguments", "run"]
 
@@ -179,7 +181,7 @@ def _stability_lines(res: Any) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``rotorlab sweep``; returns the exit status (0, or 1 when a point failed)."""
-    from rotorlab.plotting.tables import FIGURES
+    # start-up: the runner and the analysis (scipy); not for --help
     from rotorlab.runner import run_sweep
 
     out = Path(args.out)
@@ -205,9 +207,7 @@ def run(args: argparse.Namespace) -> int:
             command=["rotorlab", *sys.argv[1:]],
         )
     except KeyboardInterrupt as exc:
-        import signal
-
-        from rotorlab.runner import read_points
+        from rotorlab.runner import read_points  # start-up: as run_sweep above
 
         signum = getattr(exc, "signum", int(signal.SIGINT))
         done = len(read_points(out))

@@ -34,6 +34,7 @@ import math
 import sys
 from typing import Any
 
+from rotorlab._checks import check_int
 from rotorlab.cli._common import (
     DEFAULT_MAX_POINTS,
     check_output_path,
@@ -43,6 +44,8 @@ from rotorlab.cli._common import (
 from rotorlab.cli._flags import add_case_option, add_steps, case_from_args
 from rotorlab.errors import InputError
 from rotorlab.plotting import save_figure
+from rotorlab.plotting.trim import plot_trim_sweep
+from rotorlab.registry import get_registry
 
 __all__ = ["STEPS", "add_arguments", "run"]
 
@@ -117,9 +120,7 @@ def _sweep_table(s: Any) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``rotorlab trim``; returns the exit status (0, or 1 when a point failed)."""
-    from rotorlab._checks import check_int
-    from rotorlab.registry import get_registry
-    from rotorlab.trim import sweep
+    from rotorlab.trim import sweep  # start-up: rotorlab.trim (scipy); not for --help
 
     max_points = check_int("--max-points", args.max_points, minimum=1)
     check_output_path(args.plot, "--plot")
@@ -149,8 +150,6 @@ def run(args: argparse.Namespace) -> int:
         for s in sweeps:
             print("\n".join(_sweep_table(s)))
     if args.plot:
-        from rotorlab.plotting.trim import plot_trim_sweep
-
         fig = plot_trim_sweep(sweeps, title=f"{cf.name}: {sweeps[0].procedure} trim")
         save_figure(fig, args.plot, dpi=120)
         print(f"saved {args.plot}", file=sys.stderr)

@@ -11,6 +11,8 @@ import os
 from pathlib import Path
 from typing import Any
 
+from rotorlab._folder import write_atomic
+
 __all__ = ["save_figure"]
 
 
@@ -24,8 +26,6 @@ def save_figure(fig: Any, path: str | os.PathLike, **kwargs: Any) -> Path:
     FolderError
         The file cannot be written (full disk, read-only file system, permissions).
     """
-    from rotorlab._folder import write_atomic
-
     path = Path(path)
     fmt = kwargs.pop("format", None) or (path.suffix[1:].lower() or "png")
     write_atomic(path, lambda fh: fig.savefig(fh, format=fmt, **kwargs))

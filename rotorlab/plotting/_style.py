@@ -17,8 +17,9 @@ from __future__ import annotations
 import textwrap
 from typing import Any
 
-from rotorlab.plotting.stability import MARKERS, OKABE_ITO
-
+#: Okabe & Ito's colour-blind-safe palette (Color Universal Design, 2008).
+OKABE_ITO = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442")
+MARKERS = ("o", "s", "^", "D", "v", "x")
 LINESTYLES = ("-", "--", ":", "-.")
 
 #: the swept parameters as short symbols (legends); the axis labels are in
@@ -74,7 +75,7 @@ def legend_below(fig: Any, ks: list[int], group_labels: list[str]) -> int:
     """One legend below the panels: the k entries (colour and marker), then the group
     entries (line style, in grey); nothing when there is a single entry in all.  Returns
     its number of rows (0: no legend), for :func:`place_panels`."""
-    from matplotlib.lines import Line2D
+    from matplotlib.lines import Line2D  # start-up: matplotlib
 
     k_labels = [f"k = {k}" for k in ks]
     handles = [Line2D([], [], ms=4, lw=1.2, **k_style(k)) for k in ks]
@@ -163,5 +164,8 @@ def suptitle(fig: Any, title: str | None) -> int:
         return 0
     chars = max(20, int(fig.get_figwidth() * 9.5))  # ~9.5 characters per inch at 12 pt
     text = textwrap.fill(title, width=chars)
-    fig.suptitle(text, y=1.0 - 0.08 / fig.get_figheight(), va="top")
+    if fig.get_layout_engine() is None:  # the fixed layout (place_panels): at the top edge
+        fig.suptitle(text, y=1.0 - 0.08 / fig.get_figheight(), va="top")
+    else:  # a layout engine places it (and makes room only for a title it places)
+        fig.suptitle(text)
     return text.count("\n") + 1

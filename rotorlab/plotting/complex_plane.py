@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from rotorlab.plotting.stability import OKABE_ITO
+from rotorlab.plotting._style import OKABE_ITO, group_style, k_style, suptitle, symbol
 
 __all__ = ["exponent_table", "plot_complex_plane"]
 
@@ -20,7 +20,7 @@ def exponent_table(data: Any) -> Any:
     ``data``: a :class:`rotorlab.results.Results`, a pandas DataFrame with those columns,
     an :class:`~rotorlab.analysis.AnalysisResult`, a :class:`~rotorlab.analysis.StabilitySweep`
     or a :class:`~rotorlab.models.StabilityResult` (every exponent, both members of a pair)."""
-    import pandas as pd
+    import pandas as pd  # start-up: pandas
 
     if hasattr(data, "table") and hasattr(data, "kind"):
         if data.kind != "stability":
@@ -64,10 +64,7 @@ def plot_complex_plane(
     matplotlib.figure.Figure
         x: real part zeta (1/rev, < 0 stable), y: frequency omega (per rev).
     """
-    import matplotlib.pyplot as plt
-    from matplotlib.lines import Line2D
-
-    from rotorlab.plotting._style import group_style, k_style, suptitle, symbol
+    import matplotlib.pyplot as plt  # start-up: matplotlib
 
     t = exponent_table(data)
     if t.empty:
@@ -107,17 +104,39 @@ def plot_complex_plane(
         xs, ys = zip(*starts, strict=True)
         ax.scatter(xs, ys, s=70, facecolors="none", edgecolors="0.25", linewidths=0.8,
                    zorder=3)  # fmt: skip
+    _real_axis(ax, t[t["mode"].isin(modes)], modes)
+    handles, labels = _legend_entries(modes, ks, groups, others, t[parameter] if starts else None)
+    fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 5),
+               fontsize=8, frameon=False)  # fmt: skip
+    suptitle(fig, title)
+    return fig
+
+
+def _real_axis(ax: Any, drawn: Any, modes: list[str]) -> None:
+    """The real axis (linear, or symmetric-log when lightly damped modes sit next to well
+    damped ones: :func:`_linear_threshold`), its zero line, the labels and the grid."""
     ax.axvline(0.0, color="0.5", lw=0.7)
     xlabel = r"real part $\zeta$ (1/rev; < 0 stable)"
-    light = _linear_threshold(t[t["mode"].isin(modes)], modes)
+    light = _linear_threshold(drawn, modes)
     if light is not None:
         ax.set_xscale("symlog", linthresh=light, linscale=1.5)
-        drawn = t[t["mode"].isin(modes)]["real"].to_numpy(float)
-        lo, hi = float(np.nanmin(drawn)), float(np.nanmax(drawn))
+        real = drawn["real"].to_numpy(float)
+        lo, hi = float(np.nanmin(real)), float(np.nanmax(real))
         ax.set_xlim(min(1.6 * lo, -light), max(1.6 * hi, light))  # a margin of the log part
         xlabel += f"; symmetric log scale, linear within $\\pm${light:g}"
     ax.set(xlabel=xlabel, ylabel=r"frequency $\omega$ (per rev)")
     ax.grid(alpha=0.3)
+
+
+def _legend_entries(
+    modes: list[str], ks: list[int], groups: list, others: list[str], ring: Any
+) -> tuple[list, list[str]]:
+    """Proxy handles and labels of the complex plane's legend: a colour per mode, a marker
+    per k (when several), a line style per value of the other parameters (when several),
+    and the ring of the first value of the joining parameter (``ring``: its column, None
+    when nothing is ringed)."""
+    from matplotlib.lines import Line2D  # start-up: matplotlib
+
     handles = [Line2D([], [], color=OKABE_ITO[i % len(OKABE_ITO)], lw=2) for i in range(len(modes))]
     labels = list(modes)
     if len(ks) > 1:
@@ -132,18 +151,14 @@ def plot_complex_plane(
             )  # fmt: skip
             for key, _ in groups
         ]
-    if starts:
-        lo, hi = t[parameter].min(), t[parameter].max()
+    if ring is not None:
         handles.append(Line2D([], [], ls="none", marker="o", ms=8, mfc="none", color="0.25"))
-        labels.append(f"{symbol(parameter)} = {lo:g} (curves run to {hi:g})")
-    fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 5),
-               fontsize=8, frameon=False)  # fmt: skip
-    suptitle(fig, title)
-    return fig
+        labels.append(f"{symbol(ring.name)} = {ring.min():g} (curves run to {ring.max():g})")
+    return handles, labels
 
 
 def _is_number_column(col: Any) -> bool:
-    from pandas.api.types import is_bool_dtype, is_numeric_dtype
+    from pandas.api.types import is_bool_dtype, is_numeric_dtype  # start-up: pandas
 
     return is_numeric_dtype(col) and not is_bool_dtype(col)
 

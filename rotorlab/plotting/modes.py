@@ -13,7 +13,7 @@ import numpy as np
 
 from rotorlab.blade.modes import FAMILIES, fan_diagram
 from rotorlab.errors import InputError
-from rotorlab.plotting.stability import OKABE_ITO as _OKABE
+from rotorlab.plotting._style import OKABE_ITO as _OKABE
 
 __all__ = ["plot_fan_diagram", "plot_mode_shapes"]
 
@@ -36,7 +36,7 @@ def _spread(values: list[float], gap: float) -> list[float]:
 
 
 def _figure(**kwargs: Any) -> Any:
-    from matplotlib.figure import Figure
+    from matplotlib.figure import Figure  # start-up: matplotlib
 
     return Figure(**kwargs)
 

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from rotorlab.plotting.stability import OKABE_ITO
+from rotorlab.plotting._style import OKABE_ITO
 
 __all__ = ["plot_response"]
 
@@ -16,7 +16,7 @@ _UNITS = {"flap": r"tip $w/R$", "lag": r"tip lag $h$ ($-v/R$)", "torsion": r"tip
 def _family_axes(states: list[str], width: float, height: float) -> tuple[list[str], Any, Any]:
     """The families (flap, lag, torsion) of ``states`` and a figure with one panel each,
     sharing the azimuth axis."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # start-up: matplotlib
 
     families = [f for f in ("flap", "lag", "torsion") if any(s.startswith(f) for s in states)]
     fig, axes = plt.subplots(

@@ -6,11 +6,21 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-__all__ = ["OKABE_ITO", "PARAMETER_LABELS", "plot_stability"]
+from rotorlab.plotting._style import (
+    MARKERS,
+    OKABE_ITO,
+    YLABELS,
+    group_style,
+    k_style,
+    label_panel,
+    legend_below,
+    panel_grid,
+    place_panels,
+    suptitle,
+)
 
-#: Okabe & Ito's colour-blind-safe palette (Color Universal Design, 2008).
-OKABE_ITO = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442")
-MARKERS = ("o", "s", "^", "D", "v", "x")
+__all__ = ["MARKERS", "OKABE_ITO", "PARAMETER_LABELS", "plot_stability"]
+
 #: axis labels (with units) of the usual sweep parameters
 PARAMETER_LABELS = {
     "mu": "advance ratio \u03bc",  # Unicode, no mathtext (rotorlab.plotting._style.YLABELS)
@@ -52,7 +62,7 @@ def plot_stability(
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # start-up: matplotlib
 
     if not isinstance(sweeps, list | tuple):
         sweeps = [sweeps]
@@ -64,17 +74,6 @@ def plot_stability(
     ks = sorted(k) if k is not None else sorted(first.stability)
     if labels is None:
         labels = [next((r.model.name for r in s.results if r is not None), "?") for s in sweeps]
-    from rotorlab.plotting._style import (
-        YLABELS,
-        group_style,
-        k_style,
-        label_panel,
-        legend_below,
-        panel_grid,
-        place_panels,
-        suptitle,
-    )
-
     fig, axes = panel_grid(plt, len(modes))
 
     xlabel = PARAMETER_LABELS.get(sweeps[0].parameter, sweeps[0].parameter)

@@ -12,7 +12,22 @@ from typing import Any
 import numpy as np
 
 from rotorlab.errors import InputError
-from rotorlab.plotting.stability import MARKERS, OKABE_ITO, PARAMETER_LABELS
+from rotorlab.plotting._style import (
+    MARKERS,
+    OKABE_ITO,
+    YLABELS,
+    group_style,
+    k_style,
+    label_panel,
+    legend_below,
+    panel_grid,
+    place_panels,
+    suptitle,
+    symbol,
+)
+from rotorlab.plotting.complex_plane import plot_complex_plane
+from rotorlab.plotting.response import _family_axes, _finish_family_axes
+from rotorlab.plotting.stability import PARAMETER_LABELS
 
 __all__ = [
     "FIGURES",
@@ -41,8 +56,6 @@ _LABELS = {
 
 
 def _suptitle(fig: Any, title: str | None) -> None:
-    from rotorlab.plotting._style import suptitle
-
     suptitle(fig, title)
 
 
@@ -61,8 +74,6 @@ def _split(res: Any) -> tuple[Any, list[str]]:
 
 def _groups(ok: Any, x: str, params: list[str]) -> list[tuple[str, Any]]:
     """(label, rows) per combination of the parameters other than ``x``."""
-    from rotorlab.plotting._style import symbol
-
     others = [p for p in params if p != x]
     if not others:
         return [("", ok)]
@@ -87,18 +98,7 @@ def plot_stability_table(
     least damped exponent against the parameter ``x`` (default the first swept one), one
     line per k (and per value of the other swept parameters); the paper's stability plots.
     """
-    import matplotlib.pyplot as plt
-
-    from rotorlab.plotting._style import (
-        YLABELS,
-        group_style,
-        k_style,
-        label_panel,
-        legend_below,
-        panel_grid,
-        place_panels,
-        suptitle,
-    )
+    import matplotlib.pyplot as plt  # start-up: matplotlib
 
     ok, params = _split(res)
     x = x or params[0]
@@ -129,7 +129,7 @@ def plot_stability_table(
 def plot_trim_table(res: Any, *, x: str | None = None, title: str | None = None) -> Any:
     """Trim controls, inflow and coning against the swept parameter (the paper's Figs. 4-5
     from a table)."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # start-up: matplotlib
 
     ok, params = _split(res)
     x = x or params[0]
@@ -167,7 +167,7 @@ def plot_trim_table(res: Any, *, x: str | None = None, title: str | None = None)
 def plot_modes_table(res: Any, *, x: str | None = None, title: str | None = None) -> Any:
     """Rotating uncoupled frequencies (per rev) of every mode against the swept parameter,
     with the integer per-rev lines (a fan diagram over the parameter)."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # start-up: matplotlib
 
     ok, params = _split(res)
     x = x or params[0]
@@ -202,8 +202,6 @@ def plot_response_table(
     """The converged response against azimuth, rebuilt from the table's harmonics: one
     panel per family (the modal coordinates, i.e. tip displacements / R and tip twist),
     one line per point."""
-    from rotorlab.plotting.response import _family_axes, _finish_family_axes
-
     ok, params = _split(res)
     coords = [s for s in dict.fromkeys(ok["state"]) if not str(s).endswith(" rate")]
     states = coords if states is None else list(states)
@@ -231,8 +229,6 @@ def plot_response_table(
 
 
 def _complex(res: Any, **kw: Any) -> Any:
-    from rotorlab.plotting.complex_plane import plot_complex_plane
-
     return plot_complex_plane(res, parameter=res.parameters[0], **kw)
 
 

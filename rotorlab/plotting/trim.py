@@ -65,7 +65,7 @@ def plot_trim_sweep(sweeps: Sequence[Any], *, title: str | None = None, figure: 
         )
     panels = PANELS[next(iter(procs))]
     if figure is None:
-        from matplotlib.figure import Figure
+        from matplotlib.figure import Figure  # start-up: matplotlib
 
         figure = Figure(figsize=(9.0, 9.0), layout="constrained")
     else:

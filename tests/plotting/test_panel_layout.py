@@ -88,3 +88,20 @@ def test_panels_labels_legend_and_title_fit_without_overlap(n_modes, second, tit
                 assert box.x1 - box.x0 > 0
     finally:
         plt.close(fig)
+
+
+def test_a_layout_engines_figure_keeps_its_title_clear_of_the_axes():
+    """The figures still drawn with the constrained layout (the complex plane here) get
+    their title placed by it, above the axes."""
+    res = _results(3, True)
+    fig = res.plot("complex", title="soft-inplane: complex plane")
+    try:
+        assert fig.get_layout_engine() is not None
+        fig.canvas.draw()
+        renderer = fig.canvas.get_renderer()
+        title = fig._suptitle.get_window_extent(renderer)
+        for ax in fig.axes:
+            assert not _overlap(title, ax.get_tightbbox(renderer))
+        assert title.y1 <= fig.bbox.y1
+    finally:
+        plt.close(fig)
