@@ -127,7 +127,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``rotorlab`` command (``argv``: its arguments; None: this process is the
     command, ``sys.argv``); returns the exit status."""
     if argv is None:
-        status = _main(sys.argv[1:])
+        status = _main(sys.argv[1:], console=True)
         # the process ends next: the interpreter's final garbage collections would walk
         # every object the command made (~0.1-0.3 s after a sweep and its figure); frozen
         # objects are left to the operating system (not done for an in-process call, whose
@@ -137,9 +137,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     return _main(list(argv))
 
 
-def _main(argv: list[str]) -> int:
+def _main(argv: list[str], console: bool = False) -> int:
     parser = build_parser(_command(argv) or "")
     args = parser.parse_args(argv)
+    args._console = console  # the process is the command (rotorlab.cli.sweep's figure helper)
     try:
         with warnings.catch_warnings():
             # a RotorlabWarning (a value changed, a damaged point file recomputed) is one

@@ -35,6 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from rotorlab.cli._common import DEFAULT_MAX_POINTS, parse_spec
+from rotorlab.cli._figure import FigureProcess
 from rotorlab.cli._flags import add_case_option, add_steps, case_from_args
 from rotorlab.errors import InputError
 from rotorlab.plotting import save_figure
@@ -181,6 +182,17 @@ def _stability_lines(res: Any) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``rotorlab sweep``; returns the exit status (0, or 1 when a point failed)."""
+    helper = (
+        FigureProcess.start() if getattr(args, "_console", False) and not args.no_plot else None
+    )
+    try:
+        return _sweep(args, helper)
+    finally:
+        if helper is not None:
+            helper.close()
+
+
+def _sweep(args: argparse.Namespace, helper: FigureProcess | None) -> int:
     # start-up: the runner and the analysis (scipy); not for --help
     from rotorlab.runner import run_sweep
 
@@ -225,9 +237,15 @@ def run(args: argparse.Namespace) -> int:
     if not args.no_plot and n > failed:
         kind = next(iter(FIGURES[res.kind]))
         figure = out / f"{kind}.{args.format}"
-        fig = res.plot(kind, title=f"{cf.name}: {res.kind} sweep")
-        save_figure(fig, figure, dpi=120)
-    for line in _summary(res):
+        title = f"{cf.name}: {res.kind} sweep"
+        if helper is not None:  # drawn by the helper while this process writes the summary
+            helper.request(res, kind, title, figure, dpi=120)
+        summary = _summary(res)
+        if helper is None or not helper.draw():
+            save_figure(res.plot(kind, title=title), figure, dpi=120)
+    else:
+        summary = _summary(res)
+    for line in summary:
         print(line)
     written = ", ".join(str(out / f) for f in ("results.csv", "results.json"))
     last = res.provenance["runs"][-1] if res.provenance.get("runs") else {}
