@@ -29,8 +29,10 @@ Rows:
 * with ``--dask-map``: a 1000-point two-parameter map (mu = 0:0.39:0.01 x C_W =
   0.004:0.0064:0.0001, k = 0, 1, 2) on a ``distributed.LocalCluster`` of 1 and 2 worker
   processes (one thread each; the workers warmed by a 2-point sweep first): points per
-  second, and the per-point overhead (workers x wall - the points' own compute time, as a
-  share of the compute).  Run it under ``nice``.
+  second, the per-point overhead (workers x wall - the points' own compute time, as a
+  share of the compute), and the CPU per point of the workers and of the sweep's process
+  (scheduler, client and point files: what bounds the throughput of a larger cluster).
+  Run it under ``nice``.
 """
 
 from __future__ import annotations
@@ -153,12 +155,16 @@ def dask_map_rows(tmp: str) -> dict[str, float]:
             address = cluster.scheduler_address
             with distributed.Client(address) as client:
                 client.wait_for_workers(w, timeout=60)
-            warm = {"mu": [0.1, 0.2]}
-            run_sweep("soft-inplane", warm, scheduler=address, progress=False)
-            t = time.perf_counter()
-            res = run_sweep("soft-inplane", grid, scheduler=address, out=f"{tmp}/map{w}",
-                            progress=False)  # fmt: skip
-            wall = time.perf_counter() - t
+                warm = {"mu": [0.1, 0.2]}
+                run_sweep("soft-inplane", warm, scheduler=address, progress=False)
+                cpu0 = client.run(time.process_time)
+                parent0 = time.process_time()
+                t = time.perf_counter()
+                res = run_sweep("soft-inplane", grid, scheduler=address, out=f"{tmp}/map{w}",
+                                progress=False)  # fmt: skip
+                wall = time.perf_counter() - t
+                parent = time.process_time() - parent0
+                cpu = sum(c - cpu0[a] for a, c in client.run(time.process_time).items())
         assert len(res.records) == 1000 and not len(res.failures), res.failures
         compute = sum(r["elapsed"] for r in res.records)
         rows[f"1000-point map, LocalCluster, {w} worker(s) [points/s]"] = 1000 / wall
@@ -166,6 +172,10 @@ def dask_map_rows(tmp: str) -> dict[str, float]:
             100.0 * (w * wall - compute) / compute
         )
         rows[f"1000-point map, {w} worker(s): compute per point [ms]"] = compute  # s/1000 pts
+        # CPU per point: the workers' (compute and their share of Dask) and this process's
+        # (scheduler, client, point files): the latter bounds the throughput of any cluster
+        rows[f"1000-point map, {w} worker(s): workers' CPU per point [ms]"] = cpu
+        rows[f"1000-point map, {w} worker(s): sweep process CPU per point [ms]"] = parent
     rows["1000-point map: throughput 2 workers / 1"] = (
         rows["1000-point map, LocalCluster, 2 worker(s) [points/s]"]
         / rows["1000-point map, LocalCluster, 1 worker(s) [points/s]"]
