@@ -18,7 +18,8 @@ Rows:
 * the memory a sweep's result keeps per point (tracemalloc after a ``gc.collect``: the
   slope between an 11- and a 31-point result; target < 0.5 MiB), and with ``--big`` the
   peak of a 201-point sweep (target < 400 MiB);
-* ``rotorlab --help`` wall time in a fresh process (target < 0.3 s);
+* ``rotorlab --help`` wall time in a fresh process (target < 0.3 s; ``--cli-only``: only
+  this row and the next, best and median, bytecode cached);
 * the README's main job ``rotorlab sweep --out DIR`` (9 points, table and figure) wall time
   including start-up (target < 3 s on an idle machine);
 * ``rotorlab sweep --mu 0:0.4:0.02 --no-plot`` with 1 and 2 workers, run in turn
@@ -191,10 +192,13 @@ def main() -> None:
     parser.add_argument("--big", action="store_true", help="add the 201-point memory row")
     parser.add_argument("--workers-only", action="store_true", help="only the worker rows")
     parser.add_argument("--dask-map", action="store_true", help="add the 1000-point Dask map")
+    parser.add_argument("--cli-only", action="store_true", help="only --help and the main job")
     args = parser.parse_args()
     load_before = os.getloadavg()
     if args.workers_only:
         return report(args, load_before, *scaling_rows(args))
+    if args.cli_only:
+        return report(args, load_before, *cli_rows(args.repeat))
 
     from scipy.integrate import solve_ivp
 
@@ -265,24 +269,45 @@ def main() -> None:
         del big
 
     if not args.quick:
-        exe = shutil.which("rotorlab")
-        if exe is None:
-            raise SystemExit("the rotorlab command is not on PATH (activate the venv)")
-        env = dict(os.environ)
-        for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-            env.pop(var, None)  # the command limits its own threads (issue 15 item 2)
-        key = "rotorlab --help [s wall]"
-        rows[key] = wall_best([exe, "--help"], max(3, args.repeat), env)[0]
-        targets[key] = ("<", 0.3)
-        with tempfile.TemporaryDirectory() as tmp:
-            key = "main job: rotorlab sweep --out DIR (9 points, table, figure) [s wall]"
-            cmd = [exe, "sweep", "--out", f"{tmp}/main", "--overwrite", "--no-progress"]
-            rows[key] = wall_best(cmd, args.repeat, env)[0]
-            targets[key] = ("<", 3.0)
+        more, more_targets = cli_rows(args.repeat)
+        rows.update(more)
+        targets.update(more_targets)
         more, more_targets = scaling_rows(args)
         rows.update(more)
         targets.update(more_targets)
     report(args, load_before, rows, targets)
+
+
+def cli_rows(repeat: int) -> tuple[dict[str, float], dict[str, tuple]]:
+    """Issue 15 item 3: ``rotorlab --help`` and the README's main job, whole fresh processes
+    (best and median of ``repeat`` after one warm-up run that caches the bytecode: the
+    environment's PYTHONDONTWRITEBYTECODE is dropped, a user's machine caches it)."""
+    import statistics
+
+    exe = shutil.which("rotorlab")
+    if exe is None:
+        raise SystemExit("the rotorlab command is not on PATH (activate the venv)")
+    env = dict(os.environ)
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.pop(var, None)  # the command limits its own threads (issue 15 item 2)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    rows: dict[str, float] = {}
+    targets: dict[str, tuple] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        jobs = {
+            "rotorlab --help": ([exe, "--help"], 0.3),
+            "main job: rotorlab sweep --out DIR (9 points, table, figure)": (
+                [exe, "sweep", "--out", f"{tmp}/main", "--overwrite", "--no-progress"],
+                3.0,
+            ),
+        }
+        for name, (cmd, target) in jobs.items():
+            wall_best(cmd, 1, env)  # warm-up: the bytecode cache
+            times = [wall_best(cmd, 1, env)[0] for _ in range(max(3, repeat))]
+            rows[f"{name} [s wall, best]"] = min(times)
+            rows[f"{name} [s wall, median]"] = statistics.median(times)
+            targets[f"{name} [s wall, median]"] = ("<", target)
+    return rows, targets
 
 
 def scaling_rows(args: argparse.Namespace) -> tuple[dict[str, float], dict[str, tuple]]:
