@@ -220,10 +220,11 @@ class _DaskPool:
         self.items = {item["index"]: item for item in items}
         _probe_scheduler(self.address)
         self._quiet = _quiet_dask_logs()
+        others = set(getattr(Client, "_instances", ()))  # the caller's own clients
         try:
             self.client = Client(self.address, timeout=DASK_CONNECT_TIMEOUT, set_as_default=False)
         except Exception as exc:  # noqa: BLE001 - the scheduler went away since the probe
-            _forget_clients()
+            _forget_clients([c for c in getattr(Client, "_instances", ()) if c not in others])
             self._quiet()
             raise ClusterError(
                 f"--scheduler {self.address!r}: the Dask scheduler stopped answering while "
@@ -357,7 +358,7 @@ class _DaskPool:
             _bounded(lambda: client.close(timeout=3), 5.0)
         except Exception:  # noqa: BLE001 - the scheduler may be gone already
             pass
-        _forget_clients()
+        _forget_clients([client])
         self._quiet()
 
 
@@ -380,15 +381,12 @@ def _quiet_dask_logs() -> Any:
     return restore
 
 
-def _forget_clients() -> None:
-    """Mark every Dask client of this process that is not closed as closed, and stop its
-    event loop, so that none tries to close itself again at exit (Client.__del__ waits
-    twice the connect timeout for a scheduler that is gone, then prints a traceback)."""
-    try:
-        from distributed import Client  # start-up: distributed (~1 s), Dask only
-    except ImportError:  # pragma: no cover
-        return
-    for client in list(getattr(Client, "_instances", ())):
+def _forget_clients(clients: list[Any]) -> None:
+    """Mark the sweep's Dask ``clients`` that are not closed as closed, and stop their
+    event loops, so that none tries to close itself again at exit (Client.__del__ waits
+    twice the connect timeout for a scheduler that is gone, then prints a traceback).  The
+    caller's own clients are left alone."""
+    for client in clients:
         if client.status not in ("closed", "newly-created"):
             client.status = "closed"
             try:

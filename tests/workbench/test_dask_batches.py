@@ -50,7 +50,8 @@ def test_batches_cover_every_point_once_in_order(points, workers, size, count):
 def test_a_local_cluster_sweep_runs_batches_and_equals_serial(tmp_path, monkeypatch):
     """10 points on 2 workers: 5 tasks of 2 points (worker threads in this process, so
     the patched counter sees every task); the table equals the serial sweep's and every
-    point file is written."""
+    point file is written; a client of the caller's on the same cluster still works after
+    the sweep (it closed every client of the process before)."""
     params = {"mu": [round(0.04 * i, 2) for i in range(10)]}
     serial = run_sweep("soft-inplane", params, kind="stability", workers=1, progress=False)
     SIZES.clear()
@@ -65,8 +66,10 @@ def test_a_local_cluster_sweep_runs_batches_and_equals_serial(tmp_path, monkeypa
     ) as cluster:
         with distributed.Client(cluster.scheduler_address) as client:
             client.wait_for_workers(2, timeout=30)
-        res = run_sweep("soft-inplane", params, scheduler=cluster.scheduler_address,
-                        out=tmp_path, progress=False)  # fmt: skip
+            res = run_sweep("soft-inplane", params, scheduler=cluster.scheduler_address,
+                            out=tmp_path, progress=False)  # fmt: skip
+            # the caller's own client still works: the sweep closes only its own
+            assert client.submit(sum, [1, 2]).result(timeout=30) == 3
     assert sorted(SIZES) == [2, 2, 2, 2, 2]
     pd.testing.assert_frame_equal(res.table, serial.table)
     assert res.provenance["runs"][-1]["executor"] == "dask"
