@@ -31,7 +31,9 @@ MOVED = {
     "RotorParameters": parameters,
 }
 
-__all__ = sorted(MOVED)
+#: nothing is exported: a name is taken only by asking for it (and then warns), so
+#: ``import *``, the API reference and dir() never touch the old names
+__all__: list[str] = []
 
 
 def __getattr__(name: str) -> Any:
@@ -44,7 +46,3 @@ def __getattr__(name: str) -> Any:
         stacklevel=2,
     )
     return getattr(module, name)
-
-
-def __dir__() -> list[str]:
-    return sorted([*globals(), *MOVED])

@@ -36,4 +36,11 @@ def test_an_unknown_name_is_an_attribute_error():
     old = importlib.import_module("rotorlab.configurations")
     with pytest.raises(AttributeError, match="no attribute 'nothing'"):
         old.nothing  # noqa: B018
-    assert set(old.__all__) <= set(dir(old))
+
+
+def test_nothing_is_exported_so_listing_the_module_does_not_warn():
+    """``import *``, dir() and the API reference (which reads every public module's
+    ``__all__``) take no old name, so they do not warn."""
+    old = importlib.import_module("rotorlab.configurations")
+    assert old.__all__ == []
+    assert not set(old.MOVED) & set(dir(old))
