@@ -10,7 +10,6 @@ and raise :class:`SweepInterrupted`; every run (or resume) is logged in the fold
 
 from __future__ import annotations
 
-import copy
 import os
 import signal
 import sys
@@ -380,7 +379,9 @@ def _results_of(
     if any): the tidy table with tracked mode labels, and the provenance ``prov``."""
     ordered = [records[i] for i in sorted(records)]
     if cf.sweep.kind == "stability":
-        ordered = copy.deepcopy(ordered)  # the point files keep the points' own labels
+        # tracking relabels the rows: copies of them (the records keep the points' own
+        # labels, as their files do); the rest of a record (its vectors) is only read
+        ordered = [{**rec, "rows": [dict(row) for row in rec["rows"]]} for rec in ordered]
         prov["mode_tracking"] = {
             "method": "MAC of the Floquet eigenvectors at psi = 0, along "
             f"{list(cf.sweep.parameters)[0]!r}",
