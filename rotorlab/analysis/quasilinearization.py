@@ -209,8 +209,9 @@ def quasilinearize(
     model : AeroelasticModel
         The model (e.g. ``rotorlab.models.get_model("cflt", ...)``).
     solver : str or PeriodicSolver, optional
-        Periodic solver of each linear step (default: the paper's transition matrix, 252
-        steps, RK-Gill response on 126 steps); any registered name or instance.
+        Periodic solver of each linear step (default :data:`rotorlab.periodic.DEFAULT_SOLVER`
+        with its class defaults: the RK-Gill response on 126 steps); any registered name or
+        instance.
     tol : float
         eps of Eq. 29 on max over psi and states of ``|y^(k+1) - y^k|`` (states: tip
         deflections / R, tip twist in rad, and their rates per rev).  A change below
@@ -253,7 +254,7 @@ def quasilinearize(
     n_check = check_int("n_check", n_check, minimum=4, maximum=MAX_CHECK)
     if k_max is not None:
         k_max = check_int("k_max", k_max, minimum=1)
-    if solver is None:  # the default solver with its class defaults (252 / 126 steps)
+    if solver is None:  # the default solver with its class defaults
         solver = get_solver(DEFAULT_SOLVER)
     elif not hasattr(solver, "periodic_response"):
         solver = get_solver(solver)

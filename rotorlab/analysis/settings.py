@@ -118,15 +118,17 @@ class AnalysisSettings:
         from target frequencies.
     solver : PeriodicSolver
         Periodic solver of the equilibrium and stability (default
-        :data:`rotorlab.periodic.DEFAULT_SOLVER`, the paper's transition matrix).
+        :data:`rotorlab.periodic.DEFAULT_SOLVER`: magnus4, 64 steps; the paper's method is
+        ``"transition-matrix"``).
     k : tuple of int
         Stability indices (0: nonlinear terms deleted; k >= 1: about y^(k-1)).
     tol, max_iter : float, int
         Quasilinearization stopping rule (Eq. 29) and iteration limit.
     samples : int or None
         Evaluate the periodic systems on this many equally spaced azimuths and interpolate
-        them by Fourier series (default 64: on the paper cases < 2e-10 in the exponents,
-        ``docs/validation/equations.md``); None: exactly at every azimuth a solver asks for.
+        them by Fourier series (default 32: on the paper cases within 1.4e-7 of 64
+        samples, which are within 2e-10 of exact evaluation, ``docs/validation/equations.md``;
+        benchmarks/README.md, "Issue 15"); None: exactly at every azimuth a solver asks for.
     converge : bool or None
         Whether the equilibrium is iterated until Eq. 29 holds when the requested k need
         fewer iterates (the exponents are the same either way: stability at k is about
@@ -168,7 +170,7 @@ class AnalysisSettings:
         12, kind="integer", low=1, high=200, doc="quasilinearization iteration limit"
     )
     samples: int | None = option(
-        64,
+        32,
         kind="integer",
         low=8,
         high=4096,

@@ -27,10 +27,14 @@ get_solver = plugin_getter("rotorlab.periodic_solvers")
 get_solver.__name__ = "get_solver"
 
 #: The periodic solver rotorlab uses when none is named (the trim's flap equation, the
-#: equilibrium and stability, case files): the seed paper's transition-matrix method, with
-#: its class defaults (252 steps, a 126-step RK-Gill response; see docs/validation/trim.md
-#: and docs/validation/periodic.md for its measured accuracy).  The one definition.
-DEFAULT_SOLVER = "transition-matrix"
+#: equilibrium and stability, case files): the fourth-order Magnus transition matrix with
+#: its class defaults (64 steps, the paper's 126-step RK-Gill response), chosen by accuracy
+#: per cost (benchmarks/README.md, "Issue 15"): on the paper's points its exponents are
+#: within 3.7e-6 of scipy's DOP853 at rtol 1e-12, where the seed paper's 252-step
+#: transition matrix is within 1.8e-4, for fewer operations.  The paper's method is one
+#: setting away: ``solver="transition-matrix"`` (its class defaults are the paper's 252 /
+#: 126 steps).  The one definition.
+DEFAULT_SOLVER = "magnus4"
 
 
 def available_solvers() -> list[str]:

@@ -485,7 +485,15 @@ class TransitionMatrixSolver(_SteppedTransitionSolver):
         return E, g, diag
 
 
-@attrs.frozen(kw_only=True)
+def _inherited_order(cls: type, fields: list) -> list:
+    """attrs field transformer: a redefined field (a subclass's own default) keeps its
+    place in the inherited order (attrs would move it last), so option listings read the
+    same for every stepped solver."""
+    order = {a.name: i for i, a in enumerate(attrs.fields(_SteppedTransitionSolver))}
+    return sorted(fields, key=lambda a: order.get(a.name, len(order)))
+
+
+@attrs.frozen(kw_only=True, field_transformer=_inherited_order)
 class Magnus4Solver(_SteppedTransitionSolver):
     r"""Fourth-order Magnus transition matrix (registered as ``"magnus4"``).
 
@@ -497,8 +505,9 @@ class Magnus4Solver(_SteppedTransitionSolver):
     ``[q; 1]' = [[A, f], [0, 0]] [q; 1]``, so ``Phi(T)`` and Eq. (23) are fourth-order.
 
     Parameters are those of :class:`TransitionMatrixSolver` without ``sampling`` and
-    ``taylor_order``; the default ``step_limit`` of ``Phi(T)`` is pi (the Magnus series'
-    convergence bound), that of the RK-Gill response steps 1.15.
+    ``taylor_order``, but 64 ``steps`` by default (rotorlab's default solver,
+    :data:`rotorlab.periodic.DEFAULT_SOLVER`); the default ``step_limit`` of ``Phi(T)`` is
+    pi (the Magnus series' convergence bound), that of the RK-Gill response steps 1.15.
 
     Notes
     -----
@@ -507,6 +516,12 @@ class Magnus4Solver(_SteppedTransitionSolver):
     """
 
     name: ClassVar[str] = "magnus4"
+
+    #: a fourth-order method: 64 steps (error ~ h^4) are 47 times more accurate on the
+    #: paper's systems than the second-order paper method at 252 (benchmarks/README.md)
+    steps: int = option(
+        64, kind="integer", low=1, high=MAX_STEPS, doc="steps per period for Phi(T)"
+    )
 
     def _step_maps(self, system, forced):
         N = self.steps

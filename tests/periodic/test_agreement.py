@@ -73,8 +73,9 @@ def test_rigid_flap_forward_flight_agrees_with_scipy(system):
     ids=["flap", "mathieu", "random12"],
 )
 def test_paper_default_settings_accuracy(system):
-    """At the defaults (252 steps, 10 harmonics) the second-order methods are good to
-    ~1e-4 (C h^2, h = 2 pi / 252), magnus4 to ~1e-7 and harmonic balance to ~1e-10."""
+    """At the paper's 252 steps (the class defaults, except magnus4's 64, given 252 here)
+    and 10 harmonics the second-order methods are good to ~1e-4 (C h^2, h = 2 pi / 252),
+    magnus4 to ~1e-7 and harmonic balance to ~1e-10."""
     mu_ref = scipy_multipliers(system)
     bound = {
         "magnus6": 1e-7,
@@ -84,7 +85,7 @@ def test_paper_default_settings_accuracy(system):
         "harmonic-balance": 1e-10,
     }
     for name in BUILTIN:
-        fl = get_solver(name).floquet(system)
+        fl = get_solver(name, **({"steps": 252} if name == "magnus4" else {})).floquet(system)
         assert exponent_error(fl.multipliers, mu_ref, system.period) < bound[name], name
 
 

@@ -67,10 +67,13 @@ def test_shipped_case_is_the_paper_configuration(name, lag):
         "cflt",
     )
     assert s.effective_modes == (2, 2, 2) and s.basis == 5 and s.k == (0, 1, 2)
-    assert (s.solver.name, s.solver.steps, s.solver.response_steps) == (
-        "transition-matrix",
-        252,
+    # the defaults (benchmarks/README.md, "Issue 15"; the paper's method is
+    # solver = "transition-matrix", 252 / 126 steps)
+    assert (s.solver.name, s.solver.steps, s.solver.response_steps, s.samples) == (
+        "magnus4",
+        64,
         126,
+        32,
     )
     assert cf.sweep.parameters == {"mu": (0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4)}
 

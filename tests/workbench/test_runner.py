@@ -50,7 +50,7 @@ def test_table_contract(serial):
     prov = side["provenance"]
     assert prov["rotorlab"] == "0.1.0"
     assert "[blade]" in prov["case"]["toml"]
-    assert prov["settings"]["solver"]["name"] == "transition-matrix"
+    assert prov["settings"]["solver"]["name"] == "magnus4"  # the shipped case's (default)
     assert "transition-matrix" in prov["plugins"]["rotorlab.periodic_solvers"]
     assert {"python", "numpy", "scipy"} <= set(prov["versions"])
     assert "git" in prov and prov["runs"][-1]["computed"] == len(MUS)
