@@ -48,13 +48,15 @@ def test_importing_the_layers_defers_the_heavy_modules():
     """The function-local imports that stay defer a heavy module (docs/architecture.md,
     "Function-local imports"): importing the case layer imports no scipy (the physics
     comes with the first case built), and importing every layer up to the workbench imports
-    neither pint, pandas, matplotlib, dask nor sympy (each only where it is used)."""
+    none of scipy.interpolate, pint, pandas, matplotlib, dask, sympy (each only where it is
+    used)."""
     probe = (
         "import sys\n"
         "import rotorlab.cases\n"
         "print(','.join(m for m in ('scipy',) if m in sys.modules))\n"
         "import rotorlab.reproduce, rotorlab.analysis, rotorlab.rotor, rotorlab.parameters\n"
-        "print(','.join(m for m in ('pint', 'pandas', 'matplotlib', 'dask', 'sympy')"
+        "heavy = ('scipy.interpolate', 'pint', 'pandas', 'matplotlib', 'dask', 'sympy')\n"
+        "print(','.join(m for m in heavy"
         " if m in sys.modules))\n"
     )
     out = subprocess.run(

@@ -29,7 +29,6 @@ from typing import Any, ClassVar
 
 import attrs
 import numpy as np
-from scipy.interpolate import PchipInterpolator
 
 from rotorlab._fields import option
 from rotorlab.blade.base import Blade, ReferenceScales, _span
@@ -174,6 +173,10 @@ class TabulatedBlade(Blade):
 
     def _build_interpolants(self) -> Any:
         if self.interpolation == "pchip":
+            # start-up: scipy.interpolate (~0.18e9 instructions to import) only for a pchip
+            # table; rotorlab.blade is imported by every command, most with a uniform blade
+            from scipy.interpolate import PchipInterpolator
+
             stacked = np.array([self.values[k] for k in SECTION_FIELDS])
             return PchipInterpolator(self.stations, stacked, axis=1, extrapolate=False)
         return None

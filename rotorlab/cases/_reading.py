@@ -417,13 +417,16 @@ def _parse_settings(data: dict, source: str) -> tuple[Any, dict]:
         source,
         "trim.solver",
     )
-    trim_settings = TrimSettings.build(
-        procedure=procedure,
-        inflow=inflow,
-        solver=trim_solver,
-        rigid_flap=trim["rigid_flap"],
-        **{name: _numeric(trim[name]) for name in TRIM_NUMERICS},
-    )
+    try:
+        trim_settings = TrimSettings.build(
+            procedure=procedure,
+            inflow=inflow,
+            solver=trim_solver,
+            rigid_flap=trim["rigid_flap"],
+            **{name: _numeric(trim[name]) for name in TRIM_NUMERICS},
+        )
+    except _BUILD_ERRORS as exc:  # a value the key's range admits, the settings do not
+        raise _fail(_locate("trim", exc, trim), str(exc), source) from None
     cls = _registered("model.name", "rotorlab.models", model["name"], source)
     model_options = _read(
         "model.options",

@@ -167,6 +167,7 @@ ERRORS = [
     ("[flight]\nmu = 0.1", "blade", ["missing [blade]"]),
     (BASE + "[blade]\nkind = 'uniforn'", "blade.kind", ["did you mean 'uniform'"]),
     (BASE + "[trim]\ninflow = 'glauret'", "trim.inflow", ["did you mean 'glauert'"]),
+    (BASE + "[trim]\nspan_points = [816, 6]", "trim.span_points", ["three integers"]),
     (BASE + "[solver.options]\nstep = 3", "solver.options.step", ["steps"]),
     (BASE + "[model]\nmodes = [2, 2]", "model.modes", ["3 mode counts"]),
     (BASE + "[model]\nmodes = [6, 2, 2]", "model.modes", ["basis"]),
