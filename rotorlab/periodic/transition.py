@@ -217,6 +217,41 @@ def _forcing_columns(system: LinearPeriodicSystem, forcing: Any, grid: np.ndarra
     return fg
 
 
+def _march(R: np.ndarray, r: np.ndarray, q0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The states ``q_0 .. q_{M-1}`` and ``q_M`` of ``q_{j+1} = R_j q_j + r_j`` (``q`` of
+    shape ``(n,)`` or ``(n, c)``), by blocks of about sqrt(M) steps: the maps from each
+    block's start to its states in batched products over the blocks, then the blocks'
+    starts in sequence (about 2 sqrt(M) array operations instead of 2 M; the products of up
+    to a block's step maps are associated differently than in a step-by-step march, which
+    changes the states at the rounding level)."""
+    M, n = R.shape[0], R.shape[1]
+    shape = q0.shape
+    q = q0.reshape(n, -1)
+    c = q.shape[1]
+    B = max(1, round(math.sqrt(M)))
+    nb = -(-M // B)
+    pad = nb * B - M
+    if pad:  # identity steps without forcing leave the state alone
+        R = np.concatenate([R, np.broadcast_to(np.eye(n), (pad, n, n))])
+        r = np.concatenate([r, np.zeros((pad,) + r.shape[1:])])
+    Rb = R.reshape(nb, B, n, n)
+    rb = r.reshape(nb, B, n, c)
+    P = np.empty((nb, B + 1, n, n))  # block start -> its state i
+    S = np.empty((nb, B + 1, n, c))
+    P[:, 0] = np.eye(n)
+    S[:, 0] = 0.0
+    for i in range(B):
+        np.matmul(Rb[:, i], P[:, i], out=P[:, i + 1])
+        np.matmul(Rb[:, i], S[:, i], out=S[:, i + 1])
+        S[:, i + 1] += rb[:, i]
+    starts = np.empty((nb + 1, n, c))
+    starts[0] = q
+    for k in range(nb):
+        starts[k + 1] = P[k, B] @ starts[k] + S[k, B]
+    traj = (P[:, :B] @ starts[:nb, None] + S[:, :B]).reshape((nb * B,) + shape)[:M]
+    return traj, starts[nb].reshape(shape)
+
+
 def _march_periods(
     R: np.ndarray,
     r: np.ndarray,
@@ -240,12 +275,9 @@ def _march_periods(
     M = R.shape[0]
     q = np.asarray(q0, dtype=float).copy()
     diffs: list[float] = []
-    traj = np.empty((M,) + q.shape)
     for period in range(1, max_periods + 1):
         start = q.copy()
-        for j in range(M):
-            traj[j] = q
-            q = R[j] @ q + r[j]
+        traj, q = _march(R, r, q)
         scale = max(float(np.max(np.abs(traj))), float(np.max(np.abs(q))))
         diff = float(np.max(np.abs(q - start)))
         rel = diff / scale if scale > 0 else 0.0
