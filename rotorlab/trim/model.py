@@ -173,6 +173,26 @@ class RotorLoads:
     aero_states: np.ndarray | None = None
 
 
+def _shapes_on(mode: FlapMode, quad: SpanQuadrature) -> tuple[np.ndarray, np.ndarray]:
+    """The mode's shape and slope on a span quadrature's nodes, evaluated once for all the
+    azimuths without reversed flow (their nodes are the same, row for row) and gathered
+    back: the values of ``mode.shape(quad.x, d)``, d = 0, 1."""
+    x = quad.x
+    plain = quad.x_rf == 0.0
+    if np.count_nonzero(plain) < 2:
+        return mode.shape(x, 0), mode.shape(x, 1)
+    first = int(np.argmax(plain))
+    rows = np.concatenate([x[first : first + 1], x[~plain]])
+    out = []
+    for d in (0, 1):
+        values = mode.shape(rows, d)
+        full = np.empty_like(x)
+        full[plain] = values[0]
+        full[~plain] = values[1:]
+        out.append(full)
+    return out[0], out[1]
+
+
 class TrimModel:
     """Blade-element rotor model for one flight condition (see module docstring).
 
@@ -272,8 +292,7 @@ class TrimModel:
         # cos psi, sin psi and the fixed (higher-harmonic) pitch and its rate on the grid
         higher = PitchSchedule(higher_harmonic=self.pitch_fixed.higher_harmonic)
         self._pitch_grid = (np.cos(pc), np.sin(pc), higher.theta(pc), higher.theta_dot(pc))
-        self._eta = mode.shape(self.quad.x, 0)
-        self._eta_x = mode.shape(self.quad.x, 1)
+        self._eta, self._eta_x = _shapes_on(mode, self.quad)
         self._fixed_motion = None
         if motion is not None:
             pc = self.psi[:, None]
@@ -353,8 +372,7 @@ class TrimModel:
         quad = self._quadrature(psi)
         x = quad.x
         pc = psi[:, None]
-        eta = self.mode.shape(x, 0)
-        eta_x = self.mode.shape(x, 1)
+        eta, eta_x = _shapes_on(self.mode, quad)
         geo = self.geometry.at(x)
         a_theta, a_rate, a_P = self._load_slopes(x, pc, geo)
         weight = eta * geo.chord_ratio * quad.weights

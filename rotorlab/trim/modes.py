@@ -148,11 +148,7 @@ class BladeFlapMode(FlapMode):
     def shape(self, x: np.ndarray, d: int = 0) -> np.ndarray:
         if d not in (0, 1, 2):
             raise InputError(f"derivative order d must be 0, 1 or 2, got {d!r}")
-        x = np.asarray(x, dtype=float)
-        # once per distinct station (the trim's span nodes repeat on every azimuth without
-        # reversed flow), gathered back
-        nodes, back = np.unique(x, return_inverse=True)
-        return self._cheb[d](nodes)[back].reshape(x.shape)
+        return self._cheb[d](np.asarray(x, dtype=float))
 
     def mass(self, x: np.ndarray) -> np.ndarray:
         x = np.asarray(x, dtype=float)
