@@ -6,8 +6,11 @@ read from the modules' sources), and the text is the one the modules' docstrings
 from __future__ import annotations
 
 import importlib
+import signal
 import subprocess
 import sys
+import time
+from pathlib import Path
 
 import pytest
 
@@ -60,3 +63,24 @@ def test_the_top_level_help_is_the_same_with_every_subcommand_built():
     assert lazy == build_parser().format_help()
     for name in SUBCOMMANDS:
         assert build_parser(name).format_help() == lazy
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="/proc and POSIX signals")
+def test_ctrl_c_ends_the_command_in_one_line():
+    """Ctrl-C while a command computes in its own process (here a stability sweep, during
+    its start-up or its computation): exit status 130 and one line, no traceback."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "rotorlab.cli.main", "stability", "--mu", "0:0.4:0.01"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
+    maps = Path(f"/proc/{proc.pid}/maps")
+    deadline = time.monotonic() + 60
+    while "_multiarray_umath" not in maps.read_text() and time.monotonic() < deadline:
+        time.sleep(0.02)  # until the command runs (numpy loaded: inside main())
+    proc.send_signal(signal.SIGINT)
+    _out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert err.strip() == "rotorlab: interrupted (stability)", err

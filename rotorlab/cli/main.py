@@ -127,7 +127,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``rotorlab`` command (``argv``: its arguments; None: this process is the
     command, ``sys.argv``); returns the exit status."""
     if argv is None:
-        status = _main(sys.argv[1:], console=True)
+        try:
+            status = _main(sys.argv[1:], console=True)
+        except KeyboardInterrupt:
+            # Ctrl-C outside a sweep's own handling (during start-up, or in a command that
+            # computes in this process): one line and the status of a tool ended by SIGINT,
+            # not a traceback of whatever was running (only when the process is the command)
+            print(
+                f"rotorlab: interrupted ({_command(sys.argv[1:]) or 'start-up'})", file=sys.stderr
+            )
+            return 130
         # the process ends next: the interpreter's final garbage collections would walk
         # every object the command made (~0.1-0.3 s after a sweep and its figure); frozen
         # objects are left to the operating system (not done for an in-process call, whose
