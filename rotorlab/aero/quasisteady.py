@@ -146,6 +146,11 @@ class QuasiSteadyAerodynamics(Aerodynamics):
         return loads, D
 
 
+def _full(value: Any, shape: tuple) -> Any:
+    """``value`` broadcast to ``shape`` (itself when it has that shape already)."""
+    return value if np.shape(value) == shape else np.broadcast_to(value, shape)
+
+
 def _masked(on: Any) -> Any:
     """``value -> np.where(on, value, 0.0)``, the identity where ``on`` holds everywhere (no
     tip loss: the same values without the selection)."""
@@ -195,9 +200,9 @@ def loads_with_reversed_flow(
         p_y = np.where(rev, F * p_y, p_y)
         q_x = np.where(rev, F * q_x, q_x)
     return SectionalLoads(
-        p_z=np.broadcast_to(p_z, shape),
-        p_y=np.broadcast_to(p_y, shape),
-        q_x=np.broadcast_to(q_x, shape),
+        p_z=_full(p_z, shape),
+        p_y=_full(p_y, shape),
+        q_x=_full(q_x, shape),
         U_T=np.broadcast_to(flow.U_T, shape),
         U_P=np.broadcast_to(flow.U_P, shape),
         reversed=rev,

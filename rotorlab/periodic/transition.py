@@ -166,7 +166,8 @@ def rk_gill_response(
         matrices=h * Ag,
     )
     check_finite_result(method, f=fg)
-    A1, f1 = np.roll(A0, -1, axis=0), np.roll(f0, -1, axis=0)
+    A1 = np.concatenate([A0[1:], A0[:1]])  # the next step's start (np.roll by -1)
+    f1 = np.concatenate([f0[1:], f0[:1]])
     R, r = rk_gill_step_maps(A0, Am, A1, f0, fm, f1, h)
     diagnostics: dict[str, Any] = {"response_steps": M, "response_step_norm": diag_step}
     if q0 is None:
