@@ -30,6 +30,7 @@ flight        ``--mu``, ``--theta_0``, ``--alpha_R``, ``--set NAME=VALUE``
 from __future__ import annotations
 
 import argparse
+import re
 from collections.abc import Callable, Iterable
 from typing import Any
 
@@ -48,9 +49,23 @@ CASE_HELP = (
 
 
 def _names(group: str) -> str:
-    """The installed names of a part group, for a help text (read from the package
-    metadata; nothing is imported)."""
-    return ", ".join(get_registry(group).names())
+    """The installed names of a part group in a help text: a marker that
+    :class:`HelpFormatter` expands when the help is printed (reading the names scans every
+    installed distribution's entry points, once per group: a command not asked for its help
+    then scans only the groups it uses)."""
+    return "{installed:" + group + "}"
+
+
+_INSTALLED = re.compile(r"\{installed:([\w.]+)\}")
+
+
+class HelpFormatter(argparse.RawDescriptionHelpFormatter):
+    """The sub-commands' help formatter (the one ``rotorlab.cli.main`` gives them), with the
+    installed names of a part group in place of each ``{installed:GROUP}`` marker."""
+
+    def _expand_help(self, action: argparse.Action) -> str:
+        text = super()._expand_help(action)
+        return _INSTALLED.sub(lambda m: ", ".join(get_registry(m.group(1)).names()), text)
 
 
 @attrs.frozen
@@ -398,7 +413,7 @@ def parse_set_items(items: dict[str, Any]) -> dict[str, Any]:
     return {k: _plain(v) for k, v in items.items()}
 
 
-#: step -> its flags (built on first use: the help texts list the installed parts)
+#: step -> its flags (built on first use)
 STEPS: dict[str, list[Flag]] = {}
 
 
@@ -422,6 +437,7 @@ def add_steps(
     adds a command's own words to a flag's help."""
     table = steps()
     more = more_help or {}
+    parser.formatter_class = HelpFormatter  # the installed names, read when help is printed
     for name in names:
         g = parser.add_argument_group(f"{name} (default: the case's)")
         for f in table[name]:
