@@ -27,10 +27,12 @@ Examples
 from __future__ import annotations
 
 import difflib
+import functools
 import importlib
+import importlib.metadata
 import warnings
 from collections.abc import Callable
-from importlib.metadata import EntryPoint, entry_points
+from importlib.metadata import EntryPoint, EntryPoints
 from typing import Any, Generic, TypeVar
 
 import attrs
@@ -53,6 +55,19 @@ from rotorlab.errors import (
 T = TypeVar("T")
 
 __all__ = ["Registry", "carry_part", "contract_problems", "get_registry", "registries"]
+
+
+@functools.cache
+def _installed_entry_points() -> EntryPoints:
+    """Every installed distribution's entry points, read once per process (each
+    ``importlib.metadata.entry_points(group=...)`` call reads them all again; the command
+    line's parsers list eight groups)."""
+    return importlib.metadata.entry_points()
+
+
+def entry_points(*, group: str) -> EntryPoints:
+    """The installed entry points of ``group`` (from the one shared scan)."""
+    return _installed_entry_points().select(group=group)
 
 
 class Registry(Generic[T]):
