@@ -27,10 +27,25 @@ from rotorlab.errors import InputError
 from rotorlab.plotting.response import plot_response
 from rotorlab.plotting.stability import plot_stability
 
-__all__ = ["FIGURES", "compute", "figure", "mu_grid"]
+__all__ = ["FIGURES", "PAPER_METHOD", "compute", "figure", "mu_grid", "paper_analysis"]
 
 _PAPER_DAMPING = (0.005, 0.0008)
 MOMENT = {"theta_0": 0.1432, "alpha_R": 0.0}
+#: The paper's periodic method (section 4.1: transition matrix with 252 steps, a 126-step
+#: RK-Gill response; 64 Fourier samples of the systems, within 2e-10 of exact evaluation),
+#: pinned for every figure: rotorlab's defaults are chosen by accuracy per cost instead
+#: (``rotorlab.periodic.DEFAULT_SOLVER``; benchmarks/README.md, "Issue 15").
+PAPER_METHOD: dict[str, Any] = {
+    "solver": "transition-matrix",
+    "solver_options": {"steps": 252, "response_steps": 126},
+    "samples": 64,
+}
+
+
+def paper_analysis(case: str, procedure: str = "propulsive", **options: Any) -> Analysis:
+    """The Analysis of a figure: the shipped case with the paper's method
+    (:data:`PAPER_METHOD`), k = 0, 1, 2, and ``options``."""
+    return Analysis(get_case(case), procedure=procedure, k=(0, 1, 2), **PAPER_METHOD, **options)
 
 
 def mu_grid(fast: bool) -> list[float]:
@@ -44,13 +59,13 @@ def _sweep(case: str, procedure: str, model: str, damping: bool, fast: bool) -> 
     kw: dict[str, Any] = dict(MOMENT) if procedure == "moment" else {}
     if damping:
         kw["damping_lag"] = _PAPER_DAMPING
-    a = Analysis(get_case(case), procedure=procedure, model=model, k=(0, 1, 2), **kw)
+    a = paper_analysis(case, procedure, model=model, **kw)
     return a.sweep("mu", mu_grid(fast))
 
 
 @functools.lru_cache(maxsize=8)
 def _point(case: str, mu: float) -> Any:
-    return Analysis(get_case(case), procedure="propulsive", k=(0, 1, 2)).run(mu=mu)
+    return paper_analysis(case).run(mu=mu)
 
 
 #: figure -> (kind, settings)
