@@ -159,8 +159,8 @@ class Analysis:
         Galerkin basis of the rotating modes (paper: 5).
     solver : str or PeriodicSolver, optional
         Periodic solver of the equilibrium and stability (default
-        :data:`rotorlab.periodic.DEFAULT_SOLVER`: the paper's transition matrix, 252 steps,
-        126-step RK-Gill response).
+        :data:`rotorlab.periodic.DEFAULT_SOLVER`: magnus4, 64 steps, the paper's 126-step
+        RK-Gill response; the paper's method is ``"transition-matrix"``, 252 / 126 steps).
     solver_options : dict, optional
         Its options (with the default solver, its other defaults stay).
     k : int or sequence of int, optional
