@@ -93,9 +93,12 @@ _SWEEP_21 = ["sweep", "--mu", "0:0.4:0.02", "--no-plot", "--no-progress"]
 
 _RUN_SWEEP = """
 import sys, time
+import rotorlab.analysis  # what the command has imported when it starts its clock
+from rotorlab.cases import load
 from rotorlab.runner import run_sweep
+cf = load("soft-inplane")
 t = time.perf_counter()
-run_sweep("soft-inplane", {"mu": "0:0.4:0.02"}, out=sys.argv[1], workers=int(sys.argv[2]),
+run_sweep(cf, {"mu": "0:0.4:0.02"}, out=sys.argv[1], workers=int(sys.argv[2]),
           overwrite=True, progress=False)
 print(time.perf_counter() - t)
 """
