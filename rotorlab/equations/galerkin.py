@@ -72,13 +72,12 @@ class SpanRule:
         for start, k, a, b in self.segments:
             t, wt = gauss_legendre(k)
             V = np.polynomial.legendre.legvander(t, k - 1)  # V[j, p] = P_p(t_j)
-            Vint = np.empty((k, k))
-            for p in range(k):
-                c = np.zeros(p + 1)
-                c[p] = 1.0
-                Vint[:, p] = np.polynomial.legendre.legval(
-                    t, np.polynomial.legendre.legint(c, lbnd=-1.0)
-                )
+            # Vint[j, p] = int_{-1}^{t_j} P_p: every degree's integral at once (the columns of
+            # the identity as coefficient series; the trailing zeros leave each Clenshaw sum
+            # as it is for the degree alone)
+            Vint = np.polynomial.legendre.legval(
+                t, np.polynomial.legendre.legint(np.eye(k), lbnd=-1.0, axis=0)
+            ).T
             # Legendre coefficients of the interpolant: diag((2p+1)/2) V^T diag(w) f
             proj = ((2 * np.arange(k) + 1) / 2.0)[:, None] * (V.T * wt[None, :])
             sl = slice(start, start + k)
