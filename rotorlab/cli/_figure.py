@@ -102,6 +102,8 @@ def _serve(requests: Connection, replies: Connection, parent: int) -> None:
         if hasattr(signal, name):
             signal.signal(getattr(signal, name), signal.SIG_IGN)
     try:
+        # the point of this process: the heavy imports (matplotlib, pandas, the plotting
+        # code) happen here, in the forked child, while the parent computes the sweep
         import matplotlib
 
         matplotlib.use("Agg")
