@@ -60,6 +60,9 @@ CONNECT = 5.0  # s, DASK_CONNECT_TIMEOUT in these tests
 ANSWER = 5.0  # s, DASK_ANSWER_TIMEOUT in these tests
 NO_WORKER = 4.0  # s, DASK_NO_WORKER_TIMEOUT in these tests
 MUS = [round(0.04 * i, 2) for i in range(8)]
+#: more points for the test that must kill the workers while points are still to do: 8
+#: points in 4 batches of 2 can all be done before the kill once a point takes ~40 ms
+MUS_MANY = [round(0.4 * i / 23, 4) for i in range(24)]
 FAULTS: Counter = Counter()
 DASK = shutil.which("dask")
 
@@ -276,7 +279,7 @@ def _wait_points(out: Path, n: int, box: dict, timeout: float = 120) -> None:
         time.sleep(0.05)
 
 
-def _sweep_in_thread(case_file: Path, out: Path, address: str) -> dict:
+def _sweep_in_thread(case_file: Path, out: Path, address: str, mus=MUS) -> dict:
     box: dict = {}
 
     def run() -> None:
@@ -284,7 +287,7 @@ def _sweep_in_thread(case_file: Path, out: Path, address: str) -> dict:
             warnings.simplefilter("always", RotorlabWarning)
             t0 = time.monotonic()
             try:
-                box["result"] = run_sweep(case_file, {"mu": MUS}, scheduler=address, out=out,
+                box["result"] = run_sweep(case_file, {"mu": mus}, scheduler=address, out=out,
                                           progress=False)  # fmt: skip
             except BaseException as exc:  # noqa: BLE001 - the test looks at it
                 box["error"] = exc
@@ -358,24 +361,27 @@ def test_a_cluster_fault_mid_sweep_is_named_bounded_and_resumable(
 
 @pytest.mark.skipif(DASK is None, reason="needs the dask command")
 def test_a_worker_that_comes_back_in_time_lets_the_sweep_finish(
-    fast_bounds, monkeypatch, case_file, reference, tmp_path
+    fast_bounds, monkeypatch, case_file, tmp_path
 ):
     """Every worker killed and a new one started (a worker needs a few seconds to start:
     the no-worker bound is 120 s here): the sweep notes that it waits, then finishes
     with the serial sweep's table."""
     monkeypatch.setattr(runner_cluster, "DASK_NO_WORKER_TIMEOUT", 120.0)
+    reference = run_sweep(case_file, {"mu": MUS_MANY}, workers=1, progress=False).table
     out = tmp_path / "out"
     cluster = _Cluster(tmp_path)
     try:
-        box = _sweep_in_thread(case_file, out, cluster.address)
+        box = _sweep_in_thread(case_file, out, cluster.address, mus=MUS_MANY)
         _wait_points(out, 2, box)
         for w in cluster.workers:
             cluster.kill(w)
+        done_at_kill = len(list((out / "points").glob("*.json")))
         time.sleep(1.5)  # past DASK_NOTE_AFTER
         cluster.workers.append(cluster.add_worker())
         box["thread"].join(300)
     finally:
         cluster.close()
+    assert done_at_kill < len(MUS_MANY), "every point was done before the kill: no test"
     assert "result" in box, box.get("error")
     pd.testing.assert_frame_equal(box["result"].table, reference)
     assert any("waiting for a Dask worker" in n for n in box["notes"]), box["notes"]
