@@ -60,7 +60,7 @@ CONNECT = 5.0  # s, DASK_CONNECT_TIMEOUT in these tests
 ANSWER = 5.0  # s, DASK_ANSWER_TIMEOUT in these tests
 NO_WORKER = 4.0  # s, DASK_NO_WORKER_TIMEOUT in these tests
 MUS = [round(0.04 * i, 2) for i in range(8)]
-#: more points for the test that must kill the workers while points are still to do: 8
+#: more points for the tests that must kill the workers while points are still to do: 8
 #: points in 4 batches of 2 can all be done before the kill once a point takes ~40 ms
 MUS_MANY = [round(0.4 * i / 23, 4) for i in range(24)]
 FAULTS: Counter = Counter()
@@ -79,6 +79,11 @@ def fast_bounds(monkeypatch):
 @pytest.fixture(scope="module")
 def reference(case_file):
     return run_sweep(case_file, {"mu": MUS}, workers=1, progress=False).table
+
+
+@pytest.fixture(scope="module")
+def reference_many(case_file):
+    return run_sweep(case_file, {"mu": MUS_MANY}, workers=1, progress=False).table
 
 
 def test_dask_local_cluster_equals_serial(tmp_path):
@@ -317,7 +322,7 @@ def _cluster_cases(n: int) -> list[tuple[str, int]]:
 @pytest.mark.skipif(DASK is None, reason="needs the dask command")
 @pytest.mark.parametrize("case", _cluster_cases(EXAMPLES), ids=lambda c: f"{c[0]}-after-{c[1]}")
 def test_a_cluster_fault_mid_sweep_is_named_bounded_and_resumable(
-    case, fast_bounds, case_file, reference, tmp_path
+    case, fast_bounds, case_file, reference_many, tmp_path
 ):
     """Mid-sweep, the scheduler is killed or stopped (SIGSTOP), or every worker is
     killed: the sweep ends with a ClusterError that says so, within its bound (the
@@ -329,7 +334,7 @@ def test_a_cluster_fault_mid_sweep_is_named_bounded_and_resumable(
     out = tmp_path / "out"
     cluster = _Cluster(tmp_path)
     try:
-        box = _sweep_in_thread(case_file, out, cluster.address)
+        box = _sweep_in_thread(case_file, out, cluster.address, mus=MUS_MANY)
         _wait_points(out, after, box)
         t0 = time.monotonic()
         if action == "kill scheduler":
@@ -354,20 +359,21 @@ def test_a_cluster_fault_mid_sweep_is_named_bounded_and_resumable(
     done = len(list((out / "points").glob("*.json")))
     assert done >= after
     FAULTS[f"{fault} (waited {waited:.1f} s <= {bound:g})"] += 1
-    res = run_sweep(case_file, {"mu": MUS}, out=out, workers=1, resume=True, progress=False)
+    assert done < len(MUS_MANY), "every point was done before the fault: no test"
+    res = run_sweep(case_file, {"mu": MUS_MANY}, out=out, workers=1, resume=True,
+                    progress=False)  # fmt: skip
     assert res.provenance["runs"][-1]["skipped"] == done
-    pd.testing.assert_frame_equal(res.table, reference)
+    pd.testing.assert_frame_equal(res.table, reference_many)
 
 
 @pytest.mark.skipif(DASK is None, reason="needs the dask command")
 def test_a_worker_that_comes_back_in_time_lets_the_sweep_finish(
-    fast_bounds, monkeypatch, case_file, tmp_path
+    fast_bounds, monkeypatch, case_file, reference_many, tmp_path
 ):
     """Every worker killed and a new one started (a worker needs a few seconds to start:
     the no-worker bound is 120 s here): the sweep notes that it waits, then finishes
     with the serial sweep's table."""
     monkeypatch.setattr(runner_cluster, "DASK_NO_WORKER_TIMEOUT", 120.0)
-    reference = run_sweep(case_file, {"mu": MUS_MANY}, workers=1, progress=False).table
     out = tmp_path / "out"
     cluster = _Cluster(tmp_path)
     try:
@@ -383,7 +389,7 @@ def test_a_worker_that_comes_back_in_time_lets_the_sweep_finish(
         cluster.close()
     assert done_at_kill < len(MUS_MANY), "every point was done before the kill: no test"
     assert "result" in box, box.get("error")
-    pd.testing.assert_frame_equal(box["result"].table, reference)
+    pd.testing.assert_frame_equal(box["result"].table, reference_many)
     assert any("waiting for a Dask worker" in n for n in box["notes"]), box["notes"]
     FAULTS["every worker killed, one back in time"] += 1
 
