@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import tomllib
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -102,6 +102,18 @@ def check_options(name: str, value: Any) -> dict[str, Any]:
             parameter=name,
         )
     return dict(value)
+
+
+def check_known(what: str, given: Iterable[str], known: Sequence[str]) -> None:
+    """Refuse the names in ``given`` that are not in ``known``: an :class:`InputError`
+    naming the first of them (sorted), the whole list and what is accepted, e.g.
+    ``unknown trim setting(s) 'n_psy'; known: ...`` for ``what = "trim setting"``."""
+    unknown = sorted(set(given) - set(known))
+    if unknown:
+        raise InputError(
+            f"unknown {what}(s) {', '.join(map(repr, unknown))}; known: {', '.join(known)}",
+            parameter=unknown[0],
+        )
 
 
 #: Deepest nesting of tables and arrays read from a TOML file (a case file needs 3).

@@ -15,7 +15,7 @@ from typing import Any
 import attrs
 import numpy as np
 
-from rotorlab._checks import check_options
+from rotorlab._checks import check_known, check_options
 from rotorlab._fields import option, option_fields, unknown_options
 from rotorlab.errors import InputError, OptionsNotCarried
 from rotorlab.periodic import DEFAULT_SOLVER
@@ -283,13 +283,7 @@ class AnalysisSettings:
         None is not given, except ``samples=None`` (exact evaluation)."""
         s = base if base is not None else cls()
         kw = dict(keywords)
-        unknown = sorted(set(kw) - set(_BUILD_KEYWORDS))
-        if unknown:
-            raise InputError(
-                f"unknown analysis setting(s) {', '.join(map(repr, unknown))}; known: "
-                f"{', '.join(_BUILD_KEYWORDS)}",
-                parameter=unknown[0],
-            )
+        check_known("analysis setting", kw, _BUILD_KEYWORDS)
         for name in ("model_options", "solver_options", "trim_options"):
             if kw.get(name) is not None:
                 kw[name] = check_options(name, kw[name])

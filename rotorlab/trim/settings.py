@@ -19,7 +19,7 @@ from typing import Any
 import attrs
 import numpy as np
 
-from rotorlab._checks import check_options
+from rotorlab._checks import check_known, check_options
 from rotorlab._fields import option
 from rotorlab.errors import InputError
 from rotorlab.periodic import DEFAULT_SOLVER
@@ -205,13 +205,7 @@ class TrimSettings:
         not given."""
         settings = base if base is not None else cls()
         kw = {k: v for k, v in keywords.items() if v is not None}
-        unknown = sorted(set(kw) - set(_BUILD_KEYWORDS))
-        if unknown:
-            raise InputError(
-                f"unknown trim setting(s) {', '.join(map(repr, unknown))}; known: "
-                f"{', '.join(_BUILD_KEYWORDS)}",
-                parameter=unknown[0],
-            )
+        check_known("trim setting", kw, _BUILD_KEYWORDS)
         for name in ("procedure_options", "inflow_options", "solver_options"):
             if name in kw:
                 kw[name] = check_options(name, kw[name])
