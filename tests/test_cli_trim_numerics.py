@@ -100,3 +100,20 @@ def test_trim_flag_gives_the_exponents_of_the_settings_field(
         assert got == python, argv
     default = Analysis.from_settings(case, base).run(mu=MU).stability[0].exponents
     assert [(e.mode, e.real, e.imag) for e in default] != python
+
+
+@pytest.mark.parametrize(
+    ("flag", "text", "shown"),
+    [("--trim-n-psi", "2", "got 2;"), ("--trim-span-points", "5,0,4", "got 0;")],
+)
+def test_an_out_of_range_trim_flag_names_the_key_and_shows_the_integer(flag, text, shown):
+    """A bad integer is refused by name and shown as the user typed it (2, not 2.0), with
+    the range the key admits ([trim] n_psi: 3 ... 4096 in TrimSettings)."""
+    err = io.StringIO()
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+        status = main(["trim", "--mu", str(MU), flag, text])
+    assert status != 0
+    message = err.getvalue()
+    assert shown in message, message
+    assert "expected" in message and "integer" in message and "in [" in message, message
+    assert ".0;" not in message, message

@@ -164,7 +164,7 @@ def _show(value: Any) -> str:
     return text if len(text) <= 80 else text[:77] + "..."
 
 
-def _check_range(path: str, x: float, spec: _Key) -> float:
+def _check_range(path: str, x: float | int, spec: _Key) -> float | int:
     bad = (
         (spec.low is not None and (x < spec.low or (spec.strict_low and x == spec.low)))
         or (spec.high is not None and (x > spec.high or (spec.strict_high and x == spec.high)))
@@ -299,7 +299,7 @@ def _value(path: str, value: Any, spec: _Key, scales: _Scales = _NO_SCALES) -> A
     if kind == "integer":
         if isinstance(value, bool) or not isinstance(value, int):
             raise _fail(path, f"got {_show(value)}; expected {_expected(spec)}")
-        _check_range(path, float(value), spec)
+        _check_range(path, value, spec)  # the int itself: the message shows 2, not 2.0
         return int(value)
     if kind in ("name", "text", "path"):
         if not isinstance(value, str):
@@ -320,7 +320,7 @@ def _value(path: str, value: Any, spec: _Key, scales: _Scales = _NO_SCALES) -> A
         for i, v in enumerate(items):
             if isinstance(v, bool) or not isinstance(v, int):
                 raise _fail(f"{path}[{i}]", f"got {_show(v)}; expected an integer")
-            _check_range(f"{path}[{i}]", float(v), spec)
+            _check_range(f"{path}[{i}]", v, spec)
             out.append(int(v))
         return out
     if kind == "numbers":
