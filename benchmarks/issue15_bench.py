@@ -92,22 +92,35 @@ def sweep_seconds(text: str) -> float:
 _SWEEP_21 = ["sweep", "--mu", "0:0.4:0.02", "--no-plot", "--no-progress"]
 
 _RUN_SWEEP = """
-import sys, time
+import resource, sys, time
 import rotorlab.analysis  # what the command has imported when it starts its clock
 from rotorlab.cases import load
 from rotorlab.runner import run_sweep
 cf = load("soft-inplane")
+def cpu(who):
+    ru = resource.getrusage(who)
+    return ru.ru_utime + ru.ru_stime
+c0, k0 = cpu(resource.RUSAGE_SELF), cpu(resource.RUSAGE_CHILDREN)
 t = time.perf_counter()
 run_sweep(cf, {"mu": "0:0.4:0.02"}, out=sys.argv[1], workers=int(sys.argv[2]),
           overwrite=True, progress=False)
-print(time.perf_counter() - t)
+wall = time.perf_counter() - t
+# the sweep's process and its (ended, waited-for) workers: CPU seconds, user + system
+print(wall, cpu(resource.RUSAGE_SELF) - c0, cpu(resource.RUSAGE_CHILDREN) - k0)
 """
 
 
 def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[str, float]:
-    """The 21-point sweep with 1 and 2 local workers, in turn: medians and ratios."""
+    """The 21-point sweep with 1 and 2 local workers, in turn: medians and ratios; and the
+    CPU accounting of the ``run_sweep`` runs (the sweep's process and its workers), with
+    the speed-up it bounds on 2 idle cores: the 1-worker run's CPU over the larger of the
+    2-worker run's CPU shared by 2 cores and the CPU of its sweep's process alone (which
+    the workers cannot share: its pandas import, provenance and table) -- an upper bound
+    that leaves out the file system's waits and the serial stretches."""
     reported: dict[int, list[float]] = {1: [], 2: []}
     api: dict[int, list[float]] = {1: [], 2: []}
+    own: dict[int, list[float]] = {1: [], 2: []}
+    kids: dict[int, list[float]] = {1: [], 2: []}
     whole: dict[int, list[float]] = {1: [], 2: []}
     for _ in range(repeat):
         for w in (1, 2):
@@ -118,7 +131,10 @@ def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[st
             reported[w].append(sweep_seconds(proc.stdout + proc.stderr))
             cmd = [sys.executable, "-c", _RUN_SWEEP, f"{tmp}/a{w}", str(w)]
             proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
-            api[w].append(float(proc.stdout.split()[-1]))
+            wall, parent, children = (float(x) for x in proc.stdout.split()[-3:])
+            api[w].append(wall)
+            own[w].append(parent)
+            kids[w].append(children)
     rows = {}
     for w in (1, 2):
         rows[f"21-point CLI sweep, {w} worker(s) [s, as reported]"] = float(np.median(reported[w]))
@@ -127,6 +143,18 @@ def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[st
         rows[f"21-point run_sweep in a fresh process, {w} worker(s) [s]"] = float(np.median(api[w]))
     pairs = np.array(api[1]) / np.array(api[2])
     rows["2 workers / 1 worker speed-up, run_sweep (median of pairs)"] = float(np.median(pairs))
+    for w in (1, 2):
+        rows[f"21-point run_sweep, {w} worker(s): CPU of the sweep's process [s]"] = float(
+            np.median(own[w])
+        )
+        rows[f"21-point run_sweep, {w} worker(s): CPU of its workers [s]"] = float(
+            np.median(kids[w])
+        )
+    one = np.array(own[1]) + np.array(kids[1])
+    bound = np.maximum((np.array(own[2]) + np.array(kids[2])) / 2.0, np.array(own[2]))
+    rows["2 workers / 1 worker speed-up bounded by the CPU (idle 2 cores; median)"] = float(
+        np.median(one / bound)
+    )
     for w in (1, 2):
         rows[f"21-point CLI sweep, {w} worker(s) [s wall, whole command]"] = float(
             np.median(whole[w])

@@ -5,6 +5,15 @@ after :func:`rotorlab.runner.points._warm`, the blade's modes and structural ten
 started by a fork server that imports rotorlab once.  A worker never outlives the sweep
 (:func:`_die_with_sweep`), ignores Ctrl-C (the sweep handles it and ends the workers), and
 runs one BLAS thread.
+
+The schedule of 2 workers on 2 cores (issue 15 item 4): the sweep's own work -- the pandas
+import and the provenance, about 40 % of the 21-point paper sweep's compute -- runs beside
+one worker while the other waits for it (:class:`_LocalPool`), so that two things share
+the two cores throughout instead of three (which left the sweep's work for last, alone on
+one core beside an idle one); and the workers exit while the sweep writes its table
+(:meth:`_LocalPool.release`) instead of before.  The points are taken in grid order: their
+cost hardly depends on mu (best of 3 in one process, mu = 0 ... 0.4: 36-47 ms, no trend),
+so no order balances the last point better.
 """
 
 from __future__ import annotations
@@ -130,13 +139,20 @@ def _pidfd_waiter(pid: int) -> Any:
     return wait
 
 
-def _worker_init(sweep: int, forked: bool, close_fds: tuple[int, ...] = ()) -> None:
+def _worker_init(
+    sweep: int,
+    forked: bool,
+    close_fds: tuple[int, ...] = (),
+    gate: tuple[Any, Any, int] | None = None,
+) -> None:
     """Set up a worker process: it dies with the sweep (:func:`_die_with_sweep`); it
     ignores SIGINT (Ctrl-C reaches the whole process group: the sweep handles it and ends
     the workers); it closes its inherited copy of the folder lock's descriptor (so that
     only the sweep holds the lock); one BLAS thread for the whole process (the workers
     already use every core, and the small matrices of a point are slower with a
-    multi-threaded BLAS: rotorlab._threads.limit_process)."""
+    multi-threaded BLAS: rotorlab._threads.limit_process).  With a ``gate`` (event,
+    counter, workers that go at once) the workers that come later than the first ones
+    wait for the event before their first point (:class:`_LocalPool`)."""
     _die_with_sweep(sweep, forked)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     for fd in close_fds:
@@ -145,24 +161,62 @@ def _worker_init(sweep: int, forked: bool, close_fds: tuple[int, ...] = ()) -> N
         except OSError:
             pass
     limit_process()
+    if gate is not None:
+        event, started, first = gate
+        with started.get_lock():
+            started.value += 1
+            later = started.value > first
+        if later:
+            event.wait()
 
 
 class _LocalPool:
-    """Local worker processes for the points; :meth:`stop` ends them at once."""
+    """Local worker processes for the points: started (:meth:`__init__`), then given the
+    points (:meth:`submit`), their records collected (:meth:`records`), let go once the
+    last record is in (:meth:`release`) and waited for (:meth:`close`); :meth:`stop` ends
+    them at once."""
 
-    def __init__(self, items: list[dict], workers: int, lock_fd: int | None) -> None:
+    def __init__(
+        self, workers: int, lock_fd: int | None, warm: dict | None = None, held: int = 0
+    ) -> None:
+        """Start ``workers`` processes now, forked warm (:func:`_warm` of the work item
+        ``warm`` first) where they are forked; ``held`` of them wait for :meth:`go` before
+        their first point.
+
+        The sweep's process has work of its own while the workers compute -- the pandas
+        import and the provenance (:class:`rotorlab.runner.sweep._Provenance`), about 40 %
+        of the 21-point paper sweep's compute -- and where the workers already take every
+        core, three things sharing two cores leave that work for last, alone on one core
+        beside an idle one.  So one worker waits for it (``held``), and the cores run two
+        things at a time throughout (issue 15)."""
         ctx = _mp_context()
         fork = ctx.get_start_method() == "fork"
-        if fork and items:
-            _warm(items[0])  # the forked workers start warm (issue 15)
+        if fork and warm is not None:
+            _warm(warm)  # the forked workers start warm (issue 15)
+        self.workers = workers
+        self.gate = ctx.Event() if held > 0 else None
+        gate = (self.gate, ctx.Value("i", 0), workers - held) if self.gate is not None else None
         self.pool = ProcessPoolExecutor(
             max_workers=workers,
             mp_context=ctx,
             initializer=_worker_init,
-            initargs=(os.getpid(), fork, (lock_fd,) if fork and lock_fd is not None else ()),
+            initargs=(
+                os.getpid(),
+                fork,
+                (lock_fd,) if fork and lock_fd is not None else (),
+                gate,
+            ),
         )
-        # submit every point now, before any progress-bar thread exists (a fork then
-        # sees one thread); the workers start here
+        # the executor forks all its workers at the first submit: a no-op task starts
+        # them now, before any other thread of this process exists (a fork then sees one
+        # thread: the provenance's thread starts after this)
+        self.pool.submit(int)
+        self.futures: list[Any] = []
+        self.procs: list[Any] = []
+        self.manager: threading.Thread | None = None
+
+    def submit(self, items: list[dict]) -> None:
+        """Queue every point now."""
         self.futures = [self.pool.submit(compute_point, item) for item in items]
 
     def records(self) -> Iterator[dict]:
@@ -175,11 +229,28 @@ class _LocalPool:
                     "are saved: run the sweep again with --resume"
                 ) from None
 
+    def go(self) -> None:
+        """Let the held workers start (the sweep's own work is done, or the sweep ends)."""
+        if self.gate is not None:
+            self.gate.set()
+
+    def _processes(self) -> list[Any]:
+        return list((getattr(self.pool, "_processes", None) or {}).values())
+
+    def release(self) -> None:
+        """Every record is in: tell the workers to exit, without waiting for them (they
+        exit while the sweep writes its last files; :meth:`close` waits)."""
+        self.go()  # a held worker reads its exit request only once it goes
+        self.procs = self._processes()
+        self.manager = getattr(self.pool, "_executor_manager_thread", None)
+        self.pool.shutdown(wait=False)  # the executor's thread sends the exit requests
+
     def stop(self) -> None:
         """End the workers now (a point in progress is lost; it is computed again on
         resume) and wait for them to be gone."""
-        procs = list((getattr(self.pool, "_processes", None) or {}).values())
+        procs = self.procs or self._processes()
         self.pool.shutdown(wait=False, cancel_futures=True)
+        self.go()
         for p in procs:
             if p.is_alive():
                 p.kill()
@@ -187,4 +258,11 @@ class _LocalPool:
             p.join(timeout=10)
 
     def close(self) -> None:
+        """Wait until the workers have exited."""
+        procs = self.procs or self._processes()
+        self.go()
         self.pool.shutdown(wait=True)
+        if self.manager is not None:  # released: the executor's thread joins the workers
+            self.manager.join()
+        for p in procs:
+            p.join()

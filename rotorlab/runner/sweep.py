@@ -15,7 +15,7 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -203,7 +203,8 @@ def _execute(
     command: list[str] | None,
 ) -> Any:
     """The body of :func:`run_sweep` (the folder, if any, locked): the points to do, on
-    their executor, logged as a run of the folder; then the results."""
+    their executor, logged as a run of the folder; then the results (local workers are
+    waited for last: they exit while the table is written)."""
     points = cf.sweep.points()
     done: dict[int, dict] = {}
     complete = False
@@ -215,14 +216,57 @@ def _execute(
         if i not in done
     ]
     mode, n_workers = _executor(workers, scheduler, len(todo), complete)
+    prov = _Provenance(cf, command)
+    if mode != "processes":
+        return _run_points(
+            cf, todo, mode, n_workers, None, scheduler, out_path, done, complete, points,
+            progress, command, prov,
+        )  # fmt: skip
+    pool = _local_pool(n_workers, lock.fd if lock is not None else None, todo)
+    try:
+        prov.start(then=pool.go)  # after the fork; a held worker goes when it is made
+        return _run_points(
+            cf, todo, mode, n_workers, pool, scheduler, out_path, done, complete, points,
+            progress, command, prov,
+        )  # fmt: skip
+    except BaseException:
+        pool.stop()
+        raise
+    finally:
+        pool.close()  # the workers exited while the table was written
+
+
+def _local_pool(n_workers: int, fd: int | None, todo: list[dict]) -> _LocalPool:
+    """The local workers for ``todo``, forked warm from its first point; where they take
+    every CPU, one waits for this process's own work (:class:`_LocalPool`)."""
+    held = 1 if n_workers >= available_cpus() and len(todo) > n_workers else 0
+    return _LocalPool(n_workers, fd, warm=todo[0], held=held)
+
+
+def _run_points(
+    cf: Any,
+    todo: list[dict],
+    mode: str,
+    n_workers: int,
+    pool: _LocalPool | None,
+    scheduler: str | None,
+    out_path: Path | None,
+    done: dict[int, dict],
+    complete: bool,
+    points: list[dict],
+    progress: bool,
+    command: list[str] | None,
+    prov: _Provenance,
+) -> Any:
+    """The points of ``todo`` on their executor (``pool``: the local workers), logged as a
+    run of the folder; then the results."""
     records = dict(done)
     started = time.time()
     stopped: str | None = None
     runs: list[dict[str, Any]] = []
-    prov = _Provenance(cf, command)
     try:
         bar = (len(points), progress and not complete)
-        _compute(todo, mode, n_workers, scheduler, lock, out_path, records, bar, prov)
+        _compute(todo, mode, pool, scheduler, out_path, records, bar, prov)
     except SweepInterrupted as exc:
         stopped = signal.Signals(exc.signum).name
         raise
@@ -284,19 +328,19 @@ def _executor(
 def _compute(
     todo: list[dict],
     mode: str,
-    n_workers: int,
+    local: _LocalPool | None,
     scheduler: str | None,
-    lock: FolderLock | None,
     out_path: Path | None,
     records: dict[int, dict],
     bar: tuple[int, bool],
     prov: _Provenance,
 ) -> None:
-    """The points of ``todo`` on their executor, each put in ``records`` and written to
-    the folder (if any: by a :class:`~rotorlab.runner.folder.PointWriter`) as it
-    finishes; the executor's workers end, and the finished points reach the disk, whatever
-    ends this.  While workers elsewhere compute, this process makes the provenance
-    (``prov``)."""
+    """The points of ``todo`` on their executor (``local``: the local workers, started),
+    each put in ``records`` and written to the folder (if any: by a
+    :class:`~rotorlab.runner.folder.PointWriter`) as it finishes; the executor's workers
+    end (the local ones are let go: :meth:`_LocalPool.release`, waited for by the caller),
+    and the finished points reach the disk, whatever ends this.  While workers elsewhere
+    compute, this process makes the provenance (``prov``)."""
     progress = None
     pool: Any = None
     writer = None
@@ -304,26 +348,40 @@ def _compute(
         if mode == "dask":
             pool = _DaskPool(todo, scheduler)
             stream = pool.records()
-        elif mode == "processes":
-            pool = _LocalPool(todo, n_workers, lock.fd if lock is not None else None)
+        elif mode == "processes" and local is not None:
+            pool = local
+            pool.submit(todo)
             stream = pool.records()
         else:
             stream = _serial(todo)
         progress = _progress_bar(bar[0], len(records), bar[1])
         if pool is not None and todo:
-            prov.start()  # after the fork: the workers compute, this process waits
+            # after the fork: the workers compute, this process makes the provenance
+            prov.start(then=getattr(pool, "go", None))
         if out_path is not None and todo:
             writer = PointWriter(out_path, records)  # threads after the fork, too
+        # a worker held back (_LocalPool) goes when this process's own work is done, or
+        # when that work turns out to have no core of its own (a loaded machine), or when
+        # the other workers alone would leave it nothing but the last points
+        held = pool if pool is local and pool is not None and pool.gate is not None else None
+        left = len(todo)
         for rec in stream:
             if writer is not None:
                 writer.put(rec)  # raises the failure of an earlier point's file
             records[rec["index"]] = rec
+            left -= 1
+            if held is not None and (left <= held.workers or prov.starved()):
+                held.go()
+                held = None
             if progress is not None:
                 progress.update(1)
                 if rec["status"] != "ok":
                     progress.set_postfix_str(
                         f"{sum(r['status'] != 'ok' for r in records.values())} failed"
                     )
+        if pool is local and pool is not None:
+            pool.release()  # the workers exit while the last point files are synced
+            pool = None
         if writer is not None:
             writer.close()  # every point on disk (or the error of the one that is not)
             writer = None
@@ -345,21 +403,48 @@ class _Provenance:
     CPU.  Made in a thread of this process while worker processes or a cluster compute
     the points (:meth:`start`), else when the points are done (:meth:`result`)."""
 
+    #: :meth:`starved`: below this share of a core, after at least STARVED_AFTER seconds
+    STARVED_SHARE, STARVED_AFTER = 0.5, 0.1
+
     def __init__(self, cf: Any, command: list[str] | None) -> None:
         self.cf, self.command = cf, command
         self.thread: threading.Thread | None = None
         self.value: dict[str, Any] | None = None
+        self.begun = 0.0
 
-    def start(self) -> None:
+    def start(self, then: Callable[[], None] | None = None) -> None:
+        """Make the provenance in a thread (once), then call ``then``."""
+        if self.thread is not None:
+            return
+
         def make() -> None:
             try:
                 _results._pandas()
                 self.value = _results.provenance(self.cf, command=self.command)
             except Exception:  # noqa: BLE001 - result() makes it again and raises there
                 self.value = None
+            finally:
+                if then is not None:
+                    then()
 
         self.thread = threading.Thread(target=make, name="rotorlab-provenance", daemon=True)
+        self.begun = time.perf_counter()
         self.thread.start()
+
+    def starved(self) -> bool:
+        """Whether the thread, still running, has had less than :data:`STARVED_SHARE` of a
+        core since it began (after :data:`STARVED_AFTER` s): other work takes the cores,
+        so a worker held back for it (:class:`~rotorlab.runner.local._LocalPool`) would
+        only give the sweep a smaller share of the machine."""
+        wall = time.perf_counter() - self.begun
+        if self.thread is None or wall < self.STARVED_AFTER or not self.thread.is_alive():
+            return False
+        try:  # the thread's time on a CPU, ns (Linux); an ended thread has no file
+            with open(f"/proc/self/task/{self.thread.native_id}/schedstat") as fh:
+                cpu = 1e-9 * int(fh.read().split()[0])
+        except (OSError, ValueError, IndexError):  # elsewhere: never starved
+            return False
+        return cpu < self.STARVED_SHARE * wall
 
     def result(self, runs: list[dict[str, Any]]) -> dict[str, Any]:
         """The provenance, with the folder's log of ``runs``."""
