@@ -37,16 +37,15 @@ from rotorlab._checks import check_int, check_scalar
 from rotorlab.aero.base import (
     Aerodynamics,
     BladeMotion,
-    ProbeCache,
-    SectionFlow,
     trim_section_flow,
 )
-from rotorlab.aero.geometry import SpanGeometry
+from rotorlab.aero.geometry import SectionGeometry, SpanGeometry
 from rotorlab.aero.pitch import PitchSchedule
 from rotorlab.aero.quadrature import SpanQuadrature, span_quadrature
-from rotorlab.errors import InputError, PluginError, SingularPeriodicSystemError, TrimError
+from rotorlab.errors import InputError, SingularPeriodicSystemError, TrimError
 from rotorlab.inflow.base import InflowModel, InflowState
 from rotorlab.periodic.system import LinearPeriodicSystem
+from rotorlab.trim.affine import check_affine_lift
 from rotorlab.trim.modes import FlapMode
 from rotorlab.trim.nonlinear import solve_flap_collocation
 
@@ -54,79 +53,6 @@ __all__ = ["RotorLoads", "TrimModel"]
 
 #: Fewest azimuth points of the nonlinear (non-affine aerodynamics) flap solve.
 MIN_COLLOCATION_POINTS = 64
-
-
-_AFFINE_PROBED = ProbeCache()
-
-
-def check_affine_lift(aero: Aerodynamics) -> None:
-    """:func:`probe_affine_lift` once per model instance (the probe flow is fixed)."""
-    _AFFINE_PROBED.get(aero, probe_affine_lift)
-
-
-def probe_affine_lift(aero: Aerodynamics) -> bool:
-    """Probe a model that declares ``affine_lift = True``: p_z must be affine in theta,
-    theta_dot and U_P at fixed (x, U_T).
-
-    The probe evaluates the loads at three equally spaced values of each input (a spread of
-    up to 40 deg of pitch and 0.3 of inflow, both flow directions) and compares the middle
-    value with the mean of the outer two.
-
-    Raises
-    ------
-    PluginError
-        When the declaration is false, naming the input and the deviation found: the
-        trim's superposition of unit responses would be silently wrong.
-    """
-    x = np.array([0.3, 0.6, 0.9, 0.95])
-    U_T = np.array([0.5, 0.9, -0.2, 1.2])
-    base = dict(x=x, U_T=U_T, U_P=0.05, theta=0.1, theta_dot=0.02, semichord=0.03)
-    spreads = {"theta": 0.35, "theta_dot": 0.2, "U_P": 0.15}
-    n_states = int(getattr(aero, "n_states", 0))
-    if n_states == 0:
-        directions = {name: {name: d} for name, d in spreads.items()}
-        functions = {"lift p_z": lambda flow, _st: aero.loads(flow).p_z}
-    else:
-        # a model with states: its lift and its state rates, in the flow inputs, in each
-        # state and along all of them at once (a product of two inputs is not affine)
-        r0 = np.asarray(aero.steady_states(SectionFlow(**base, reversed=U_T < 0)), dtype=float)
-        spreads.update({f"state {k + 1}": 0.2 for k in range(n_states)})
-        directions = {name: {name: d} for name, d in spreads.items()}
-        directions["all inputs at once"] = dict(spreads)
-        functions = {
-            "lift p_z": lambda flow, st: aero.loads(flow, st).p_z,
-            "state rates": lambda flow, st: aero.state_rates(flow, st),
-        }
-    for what, func in functions.items():
-        for name, step in directions.items():
-            vals = []
-            for k in (-1.0, 0.0, 1.0):
-                kw = dict(base)
-                for key, d in step.items():
-                    if not key.startswith("state"):
-                        kw[key] = kw[key] + k * d
-                flow = SectionFlow(**kw, reversed=U_T < 0)
-                st = None
-                if n_states:
-                    st = r0.copy()
-                    for key, d in step.items():
-                        if key.startswith("state"):
-                            st[..., int(key.split()[1]) - 1] += k * d
-                vals.append(np.asarray(func(flow, st)))
-            dev = np.max(np.abs(vals[1] - 0.5 * (vals[0] + vals[2])))
-            size = max(float(np.max(np.abs(vals[0] - vals[2]))), 1e-12)
-            if not dev <= 1e-9 * size:
-                raise PluginError(
-                    f"{type(aero).__name__} declares affine_lift = True but its {what} is not "
-                    f"affine in {name}: the midpoint of the spread deviates by {dev:.3g} from "
-                    f"the mean of its ends (the ends differ by {size:.3g}); the trim would "
-                    "superpose unit responses wrongly.  Leave affine_lift False (the trim then "
-                    "solves the flap equation with the actual loads)",
-                    model=type(aero).__name__,
-                    input=name,
-                    deviation=float(dev),
-                )
-    return True
 
 
 #: Names of the columns of the control vector u (the last is the fixed pitch input:
@@ -279,6 +205,7 @@ class TrimModel:
         # flap coefficients: on the solver's response grid, and the last other grid
         self._coef_grid: tuple[np.ndarray, tuple] | None = None
         self._coef_last: tuple[bytes, tuple] | None = None
+        self._span_kept: tuple[np.ndarray, tuple] | None = None  # that grid's _span_grid
         with_states = int(getattr(aero, "n_states", 0)) > 0
         if motion is not None:
             self._prescribed_response()
@@ -286,13 +213,12 @@ class TrimModel:
             self._unit_response()
         else:
             self._collocation_grid()
-        self.quad = self._quadrature(self.psi)
-        self._geo = geometry.at(self.quad.x)
+        self.quad, self._geo, self._eta, self._eta_x = self._load_span_grid()
         pc = self.psi[:, None]
         # cos psi, sin psi and the fixed (higher-harmonic) pitch and its rate on the grid
         higher = PitchSchedule(higher_harmonic=self.pitch_fixed.higher_harmonic)
         self._pitch_grid = (np.cos(pc), np.sin(pc), higher.theta(pc), higher.theta_dot(pc))
-        self._eta, self._eta_x = _shapes_on(mode, self.quad)
+        self._load_weights = self._coefficient_weights()
         self._fixed_motion = None
         if motion is not None:
             pc = self.psi[:, None]
@@ -369,11 +295,19 @@ class TrimModel:
         sin psi, the higher-harmonic pitch) multiply the span integrals.
         """
         psi = np.atleast_1d(np.asarray(psi, dtype=float))
+        return self._flap_coefficients_on(psi, *self._span_grid(psi))
+
+    def _span_grid(self, psi: np.ndarray) -> tuple[SpanQuadrature, Any, np.ndarray, np.ndarray]:
+        """The span quadrature at azimuths ``psi``, the blade's geometry on its nodes and
+        the flap mode's shape and slope there (each azimuth's row depends on it alone)."""
         quad = self._quadrature(psi)
+        eta, eta_x = _shapes_on(self.mode, quad)
+        return quad, self.geometry.at(quad.x), eta, eta_x
+
+    def _flap_coefficients_on(self, psi, quad, geo, eta, eta_x):
+        """:meth:`flap_coefficients` at ``psi`` with that grid's :meth:`_span_grid`."""
         x = quad.x
         pc = psi[:, None]
-        eta, eta_x = _shapes_on(self.mode, quad)
-        geo = self.geometry.at(x)
         a_theta, a_rate, a_P = self._load_slopes(x, pc, geo)
         weight = eta * geo.chord_ratio * quad.weights
         i_theta, i_rate, i_P, i_Px, i_twist, C, K = np.sum(
@@ -536,7 +470,8 @@ class TrimModel:
         grid = getattr(self.solver, "response_grid", None)
         if callable(grid):  # the coefficients once, on the grid the solver will ask for
             nodes = np.asarray(grid(), dtype=float)
-            self._coef_grid = (nodes, self.flap_coefficients(nodes))
+            self._span_kept = (nodes, self._span_grid(nodes))
+            self._coef_grid = (nodes, self._flap_coefficients_on(nodes, *self._span_kept[1]))
         resp = None
         if callable(getattr(self.solver, "periodic_response_columns", None)):
             # one 2-state flap system with the seven unit forcings as columns: the step
@@ -562,6 +497,22 @@ class TrimModel:
         self.G_dot = q[:, k:]
         self.unit_response = resp
         self._coef_grid = None  # not kept with the model (a sweep keeps its trims)
+
+    def _load_span_grid(self) -> tuple[SpanQuadrature, Any, np.ndarray, np.ndarray]:
+        """:meth:`_span_grid` on the load grid: the rows of the response grid's when the
+        load azimuths are among its nodes (the same values: every row depends on its
+        azimuth alone), else computed."""
+        kept, self._span_kept = self._span_kept, None
+        if kept is not None:
+            nodes, (quad, geo, eta, eta_x) = kept
+            idx = np.minimum(np.searchsorted(nodes, self.psi), nodes.size - 1)
+            if np.array_equal(nodes[idx], self.psi):
+                rows = SpanQuadrature(
+                    psi=quad.psi[idx], x=quad.x[idx], weights=quad.weights[idx], x_rf=quad.x_rf[idx]
+                )
+                parts = (geo.semichord, geo.ac_offset, geo.pretwist, geo.chord_ratio)
+                return rows, SectionGeometry(*(v[idx] for v in parts)), eta[idx], eta_x[idx]
+        return self._span_grid(self.psi)
 
     def _unit_columns(self) -> tuple[Any, Any]:
         """The homogeneous 2-state flap system and the forcing of the seven unit controls
@@ -705,24 +656,36 @@ class TrimModel:
             loads = self._section_loads(theta_pitch, theta_rate, inflow, motion)
         return self._rotor_loads(loads, w_x, g, g_dot, state, r)
 
+    def _coefficient_weights(self) -> np.ndarray:
+        """The weights ``W`` (3 m n, 6) of the rotor coefficients (C_T, C_H, C_Y, C_Q, C_Mp,
+        C_Mr) in the sectional loads (p_z, p_y, w_x p_z) on the load grid (m azimuths, n
+        span nodes, flattened): seed Eqs. 5, 6, 10, 11 as azimuthal means (sigma a / 2)
+        (1/m) sum_j of the span integrals of p_z, -p_y sin psi - w_x p_z cos psi,
+        p_y cos psi - w_x p_z sin psi, -p_y x, p_z x cos psi and p_z x sin psi (chord
+        ratio c / c_ref times the quadrature weights)."""
+        x = self.quad.x
+        c, s = self._pitch_grid[0], self._pitch_grid[1]  # cos psi, sin psi, (m, 1)
+        w = (self.scale / self.psi.size) * self._geo.chord_ratio * self.quad.weights
+        zero = np.zeros_like(w)
+        W = np.stack(
+            [
+                [w, zero, zero, zero, w * x * c, w * x * s],  # p_z
+                [zero, -w * s, w * c, -w * x, zero, zero],  # p_y
+                [zero, -w * c, -w * s, zero, zero, zero],  # w_x p_z
+            ]
+        )  # (3, 6, m, n)
+        return np.moveaxis(W, 1, -1).reshape(-1, 6)
+
     def _rotor_loads(self, loads, w_x, g, g_dot, state, r, batch: bool = False) -> Any:
         """The rotor coefficients from the sectional loads on the load grid (with
         ``batch``: a leading axis of several controls, a list of RotorLoads)."""
-        x, geo = self.quad.x, self._geo
-        c, s = self._pitch_grid[0], self._pitch_grid[1]  # cos psi, sin psi, (m, 1)
-        p_z, p_y = loads.p_z, loads.p_y
-        # the span integrals of thrust, H force, side force, torque and flap moment at once
-        T, H, Y, Qt, Mf = self.quad.integrate(
-            np.stack([p_z, -p_y * s - w_x * p_z * c, p_y * c - w_x * p_z * s, -p_y * x, p_z * x])
-            * geo.chord_ratio
-        )
-        c, s = c[:, 0], s[:, 0]
-        k = self.scale
+        # the six coefficients are weighted sums of p_z, p_y and w_x p_z over the grid:
+        # one product with the weights of _load_weights (rows: the controls)
+        p_z = loads.p_z
+        parts = np.stack(np.broadcast_arrays(p_z, loads.p_y, w_x * p_z), axis=-3)
+        means = (parts.reshape(-1, self._load_weights.shape[0]) @ self._load_weights).T
         if not batch:
-            T, H, Y, Qt, Mf = (v[None] for v in (T, H, Y, Qt, Mf))
             g, g_dot, state = g[None], g_dot[None], [state]
-        # the azimuthal means of every control's six integrands at once (row by row)
-        means = k * np.stack([T, H, Y, Qt, Mf * c, Mf * s]).mean(axis=-1)  # (6, controls)
         out = [
             RotorLoads(
                 C_T=float(means[0, i]),

@@ -9,6 +9,7 @@ wraps the first rotating flap mode of a :class:`rotorlab.blade.base.Blade`.
 
 from __future__ import annotations
 
+import functools
 import weakref
 from abc import ABC, abstractmethod
 from typing import Any, ClassVar
@@ -153,6 +154,12 @@ class BladeFlapMode(FlapMode):
     def mass(self, x: np.ndarray) -> np.ndarray:
         x = np.asarray(x, dtype=float)
         return np.asarray(self.blade.mass_per_length(x.ravel()), dtype=float).reshape(x.shape)
+
+    @functools.cached_property
+    def generalised_mass(self) -> float:
+        """M = int_0^1 m eta^2 dx, computed once (the blade and its mode do not change; every
+        trim of a sweep reads it)."""
+        return FlapMode.generalised_mass.fget(self)
 
     @property
     def flap_inertia(self) -> float:
