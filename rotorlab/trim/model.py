@@ -119,6 +119,21 @@ def _shapes_on(mode: FlapMode, quad: SpanQuadrature) -> tuple[np.ndarray, np.nda
     return out[0], out[1]
 
 
+def _mirror_rows(psi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows ``r`` of the azimuths ``psi`` and, for every azimuth, its row ``back``
+    (``psi[r[back[j]]]`` has the sine of ``psi[j]``): on a uniform grid from 0 with an even
+    number of points, psi_j and pi - psi_j (index m/2 - j mod m) share a row, about half the
+    points; otherwise every azimuth is its own row."""
+    m = psi.size
+    j = np.arange(m)
+    step = 2.0 * np.pi / m if m else 0.0
+    if m < 4 or m % 2 or psi[0] != 0.0 or not np.allclose(psi, step * j, rtol=0.0, atol=1e-12):
+        return j, j
+    rep = np.minimum(j, (m // 2 - j) % m)  # the smaller index of each mirror pair
+    rows = np.unique(rep)
+    return rows, np.searchsorted(rows, rep)
+
+
 class TrimModel:
     """Blade-element rotor model for one flight condition (see module docstring).
 
@@ -297,18 +312,22 @@ class TrimModel:
         psi = np.atleast_1d(np.asarray(psi, dtype=float))
         return self._flap_coefficients_on(psi, *self._span_grid(psi))
 
-    def _span_grid(self, psi: np.ndarray) -> tuple[SpanQuadrature, Any, np.ndarray, np.ndarray]:
+    def _span_grid(self, psi: np.ndarray) -> tuple[np.ndarray, SpanQuadrature, Any, Any, Any]:
         """The span quadrature at azimuths ``psi``, the blade's geometry on its nodes and
-        the flap mode's shape and slope there (each azimuth's row depends on it alone)."""
-        quad = self._quadrature(psi)
+        the flap mode's shape and slope there, on the rows ``psi[rows]`` of
+        :func:`_mirror_rows` (row ``rows[back[j]]`` stands for ``psi[j]``; each row depends
+        on its azimuth's sin psi alone): returns ``back`` and those four."""
+        rows, back = _mirror_rows(psi)
+        quad = self._quadrature(psi[rows])
         eta, eta_x = _shapes_on(self.mode, quad)
-        return quad, self.geometry.at(quad.x), eta, eta_x
+        return back, quad, self.geometry.at(quad.x), eta, eta_x
 
-    def _flap_coefficients_on(self, psi, quad, geo, eta, eta_x):
-        """:meth:`flap_coefficients` at ``psi`` with that grid's :meth:`_span_grid`."""
+    def _flap_coefficients_on(self, psi, back, quad, geo, eta, eta_x):
+        """:meth:`flap_coefficients` at ``psi`` with that grid's :meth:`_span_grid`: the
+        span integrals on its rows (they depend on sin psi alone: the rigid blade's U_T
+        and reversed-flow span), the factors of cos psi and sin psi on every azimuth."""
         x = quad.x
-        pc = psi[:, None]
-        a_theta, a_rate, a_P = self._load_slopes(x, pc, geo)
+        a_theta, a_rate, a_P = self._load_slopes(x, quad.psi[:, None], geo)
         weight = eta * geo.chord_ratio * quad.weights
         i_theta, i_rate, i_P, i_Px, i_twist, C, K = np.sum(
             np.stack(
@@ -324,7 +343,7 @@ class TrimModel:
             )
             * weight,
             axis=-1,
-        )
+        )[:, back]
         c, s = np.cos(psi), np.sin(psi)
         higher = self.pitch_fixed
         fixed = i_twist + higher.theta(psi) * i_theta + higher.theta_dot(psi) * i_rate
@@ -499,20 +518,25 @@ class TrimModel:
         self._coef_grid = None  # not kept with the model (a sweep keeps its trims)
 
     def _load_span_grid(self) -> tuple[SpanQuadrature, Any, np.ndarray, np.ndarray]:
-        """:meth:`_span_grid` on the load grid: the rows of the response grid's when the
-        load azimuths are among its nodes (the same values: every row depends on its
-        azimuth alone), else computed."""
+        """:meth:`_span_grid` on the load grid, every azimuth's row: taken from the
+        response grid's when the load azimuths are among its nodes, else computed."""
         kept, self._span_kept = self._span_kept, None
         if kept is not None:
-            nodes, (quad, geo, eta, eta_x) = kept
+            nodes, (back, *parts) = kept
             idx = np.minimum(np.searchsorted(nodes, self.psi), nodes.size - 1)
             if np.array_equal(nodes[idx], self.psi):
-                rows = SpanQuadrature(
-                    psi=quad.psi[idx], x=quad.x[idx], weights=quad.weights[idx], x_rf=quad.x_rf[idx]
-                )
-                parts = (geo.semichord, geo.ac_offset, geo.pretwist, geo.chord_ratio)
-                return rows, SectionGeometry(*(v[idx] for v in parts)), eta[idx], eta_x[idx]
-        return self._span_grid(self.psi)
+                return self._load_span_grid_of(self.psi, (back[idx], *parts))
+        return self._load_span_grid_of(self.psi, self._span_grid(self.psi))
+
+    @staticmethod
+    def _load_span_grid_of(psi, parts) -> tuple[SpanQuadrature, Any, np.ndarray, np.ndarray]:
+        """The full rows ``back`` of a :meth:`_span_grid`'s ``parts`` at azimuths ``psi``."""
+        back, quad, geo, eta, eta_x = parts
+        rows = SpanQuadrature(
+            psi=psi, x=quad.x[back], weights=quad.weights[back], x_rf=quad.x_rf[back]
+        )
+        sections = (geo.semichord, geo.ac_offset, geo.pretwist, geo.chord_ratio)
+        return rows, SectionGeometry(*(v[back] for v in sections)), eta[back], eta_x[back]
 
     def _unit_columns(self) -> tuple[Any, Any]:
         """The homogeneous 2-state flap system and the forcing of the seven unit controls
