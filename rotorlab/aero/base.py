@@ -66,7 +66,32 @@ CS_STEP = 1e-30
 def _arr(value: Any) -> np.ndarray:
     """An array of float, or of complex when the value is complex (complex step)."""
     arr = np.asarray(value)
-    return arr if np.iscomplexobj(arr) else np.asarray(arr, dtype=float)
+    # (the dtype tests first: most values already are float or complex arrays)
+    if arr.dtype == _FLOAT or arr.dtype.kind == "c":
+        return arr
+    return np.asarray(arr, dtype=float)
+
+
+_FLOAT = np.dtype(float)
+
+
+def broadcast_view(value: Any, shape: tuple) -> np.ndarray:
+    """``np.broadcast_to(value, shape)``: a read-only view of ``value`` with ``shape``,
+    without broadcast_to's cost when ``value`` is an array of that shape already (the
+    loads' usual case)."""
+    if isinstance(value, np.ndarray) and value.shape == shape:
+        out = value.view()
+        out.flags.writeable = False
+        return out
+    return np.broadcast_to(value, shape)
+
+
+def common_shape(*shapes: tuple) -> tuple:
+    """``np.broadcast_shapes(*shapes)``, the first shape itself when all are equal."""
+    first = shapes[0]
+    if all(s == first for s in shapes[1:]):
+        return tuple(first)
+    return np.broadcast_shapes(*shapes)
 
 
 @attrs.frozen(kw_only=True)
@@ -343,7 +368,7 @@ def trim_section_flow(
 ) -> SectionFlow:
     """The section flow of the seed paper's Eqs. 8-9 (first order in the motion), which the
     trim uses (parameters of :meth:`Aerodynamics.sectional_loads`)."""
-    m = motion if motion is not None else BladeMotion()
+    m = motion if motion is not None else _RIGID
     x = np.asarray(x, dtype=float)
     psi = np.asarray(psi, dtype=float)
     s, c = np.sin(psi), np.cos(psi)
@@ -357,6 +382,10 @@ def trim_section_flow(
         ac_offset=ac_offset,
         reversed=x < -mu * s,
     )
+
+
+#: The undeformed blade's motion (every field zero), the trim's default.
+_RIGID = BladeMotion()
 
 
 class ProbeCache:

@@ -46,7 +46,13 @@ import attrs
 import numpy as np
 
 from rotorlab._fields import option
-from rotorlab.aero.base import Aerodynamics, SectionalLoads, SectionFlow
+from rotorlab.aero.base import (
+    Aerodynamics,
+    SectionalLoads,
+    SectionFlow,
+    broadcast_view,
+    common_shape,
+)
 
 __all__ = [
     "QuasiSteadyAerodynamics",
@@ -114,17 +120,18 @@ class QuasiSteadyAerodynamics(Aerodynamics):
         """
         if type(self).loads is not QuasiSteadyAerodynamics.loads:
             return super().load_derivatives(flow)
-        loads = self.loads(flow)
+        Q = three_quarter_chord_velocity(flow)
+        loads = attached_flow_loads(self, flow, Q)  # self.loads(flow), Q computed once
         shape = loads.p_z.shape
         x = flow.x
         U_T, U_P, th, thd = flow.U_T, flow.U_P, flow.theta, flow.theta_dot
         b = flow.semichord
         xa = flow.ac_offset
-        Q = three_quarter_chord_velocity(flow)
         b3 = (1.5 - xa) * b
         on = x <= self.tip_loss
         lift = _masked(on)
-        D = np.zeros((3, 5) + shape)
+        D = np.empty((3, 5) + shape)
+        D[:, 2] = 0.0  # no load depends on U_R; every other entry is written below
         # p_z
         D[0, 0] = lift(Q + U_T * th + 0.5 * b * thd)
         D[0, 1] = lift(-U_T)
@@ -142,13 +149,15 @@ class QuasiSteadyAerodynamics(Aerodynamics):
         D[2, 3] = lift(b * xa * U_T * U_T)
         D[2, 4] = lift(b * b * (xa - 0.5) * (1.0 - xa) * U_T)
         if self.reverse_flow != 1:
-            D = np.where(loads.reversed, float(self.reverse_flow) * D, D)
+            # F D where the flow is reversed: D times a factor F or 1 per node, in place (the
+            # values of np.where(reversed, F * D, D) without two more arrays of D's size)
+            D *= np.where(loads.reversed, float(self.reverse_flow), 1.0)
         return loads, D
 
 
 def _full(value: Any, shape: tuple) -> Any:
     """``value`` broadcast to ``shape`` (itself when it has that shape already)."""
-    return value if np.shape(value) == shape else np.broadcast_to(value, shape)
+    return value if np.shape(value) == shape else broadcast_view(value, shape)
 
 
 def _masked(on: Any) -> Any:
@@ -193,17 +202,20 @@ def loads_with_reversed_flow(
     F: int, flow: SectionFlow, p_z: Any, p_y: Any, q_x: Any
 ) -> SectionalLoads:
     """The loads with the reversed-flow factor F applied where ``flow.reversed``."""
-    shape = np.broadcast_shapes(p_z.shape, p_y.shape, q_x.shape, flow.reversed.shape)
-    rev = np.broadcast_to(flow.reversed, shape)
+    shape = common_shape(p_z.shape, p_y.shape, q_x.shape, flow.reversed.shape)
+    rev = broadcast_view(flow.reversed, shape)
     if F != 1:
-        p_z = np.where(rev, F * p_z, p_z)
-        p_y = np.where(rev, F * p_y, p_y)
-        q_x = np.where(rev, F * q_x, q_x)
+        # each load times a factor F where reversed, 1 elsewhere: the values of
+        # np.where(rev, F * load, load) with one selection for the three loads
+        factor = np.where(rev, float(F), 1.0)
+        p_z = p_z * factor
+        p_y = p_y * factor
+        q_x = q_x * factor
     return SectionalLoads(
         p_z=_full(p_z, shape),
         p_y=_full(p_y, shape),
         q_x=_full(q_x, shape),
-        U_T=np.broadcast_to(flow.U_T, shape),
-        U_P=np.broadcast_to(flow.U_P, shape),
+        U_T=broadcast_view(flow.U_T, shape),
+        U_P=broadcast_view(flow.U_P, shape),
         reversed=rev,
     )

@@ -35,8 +35,10 @@ from typing import Any
 import numpy as np
 
 from rotorlab._gauss import gauss_legendre
-from rotorlab.aero.base import FLOW_VARIABLES, LOAD_NAMES, SectionFlow
+from rotorlab.aero.base import FLOW_VARIABLES, LOAD_NAMES, SectionFlow, broadcast_view
 from rotorlab.blade.base import _cache_of
+from rotorlab.blade.modes import ModeFamily
+from rotorlab.blade.sections import span_stations
 from rotorlab.equations import _generated as gen
 from rotorlab.equations.galerkin import SpanRule, cumulative_matrix, galerkin_tensors
 from rotorlab.errors import InputError
@@ -140,13 +142,14 @@ class Assembly:
         # every azimuth without reversed flow) and gathered back
         nodes, back = np.unique(flat, return_inverse=True)
         out = {}
+        bases: dict[tuple, np.ndarray] = {}
         for f, kmax in gen_fields().items():
             fam = self.modes[FAMILY_OF[f]]
             for k in range(kmax + 1):
                 if needed is not None and (f, k) not in needed:
                     continue
                 if self.counts[f]:
-                    s = fam.shape(nodes, k)[:, back].T * (SIGN[f] / self.length**k)
+                    s = _family_shape(fam, nodes, k, bases)[:, back].T * (SIGN[f] / self.length**k)
                 else:
                     s = np.zeros((flat.size, 0))
                 out[(f, k)] = s.reshape(np.shape(x) + (self.counts[f],))
@@ -300,13 +303,28 @@ class Assembly:
     def _time_functions_on(self, psi: np.ndarray) -> np.ndarray:
         """:meth:`time_functions` of the assembly's monomials, kept for the last azimuth grid
         (a point's systems are all assembled on the same samples); read-only."""
+        return self._linear_structure_on(psi)[0]
+
+    def _linear_structure_on(self, psi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The time functions A (m, r), the structural forcing F (m, n) and the linear
+        Jacobian K (m, n, 3n) on the azimuths ``psi``, kept for the last grid (a point's
+        three systems are all assembled on the same samples: they are computed once);
+        read-only."""
         key = np.atleast_1d(np.asarray(psi, dtype=float)).tobytes()
         last = self.__dict__.get("_time_last")
         if last is None or last[0] != key:
             A = self.time_functions(psi)
-            A.setflags(write=False)
-            last = self.__dict__["_time_last"] = (key, A)
-        return last[1]
+            m, n, n3 = A.shape[0], self.n, 3 * self.n
+            K = (A @ self.K.reshape(A.shape[1], n * n3)).reshape(m, n, n3)
+            root = getattr(self.modes, "root_stiffness", None)
+            if root is not None:  # a rigid blade's root springs (rotorlab.blade.rigid)
+                th = self.coupling * self.pitch.theta(np.atleast_1d(psi))
+                K[:, :, :n] -= root(np.cos(th), np.sin(th), self.offsets, self.counts)
+            F = A @ self.F
+            for arr in (A, F, K):
+                arr.setflags(write=False)
+            last = self.__dict__["_time_last"] = (key, A, F, K)
+        return last[1:]
 
     # -- aerodynamic quadrature ----------------------------------------------------------------
     def aero_quadrature(self, psi: np.ndarray):
@@ -358,7 +376,6 @@ class Assembly:
         thd_c = self.pitch.theta_dot(psi)[:, None]
         rc = self.blade.radial_position(x)
         one = np.ones_like(x)
-        tests = self._test_matrices(shapes, _AERO_TESTS)
         scale = self.load_factor * geo.chord_ratio * W
         setup = dict(
             psi=psi,
@@ -392,16 +409,34 @@ class Assembly:
             col = int(t) * self.n + self.offsets[f]
             blocks.append((name, col, np.ascontiguousarray(shapes[(f, int(k))])))
         setup["jet_blocks"] = blocks
-        setup["jet_shapes_T"] = [np.ascontiguousarray(b[2].transpose(0, 2, 1)) for b in blocks]
+        # whether the jets' column blocks cover every q and q' column of the Jacobian
+        covered = {col + j for _name, col, sh in blocks for j in range(sh.shape[-1])}
+        setup["jets_cover"] = covered == set(range(2 * self.n))
+        # each jet's shape values (m, count_f, t x) repeated over the t test jets of the
+        # projections, the factor of the Jacobian's products (aero_jacobian) laid out as the
+        # densities' derivatives (m, t x): one long loop per row
+        nt, X = len(_AERO_TESTS), x.shape[1]
+        setup["jet_shapes_tiled"] = [
+            np.ascontiguousarray(
+                np.broadcast_to(
+                    b[2].transpose(0, 2, 1)[:, :, None, :], b[2].shape[:1] + (b[2].shape[2], nt, X)
+                )
+            ).reshape(x.shape[0], b[2].shape[2], nt * X)
+            for b in blocks
+        ]
         setup["jet_names"] = [b[0] for b in blocks]
         setup["jet_index"] = {a: i for i, a in enumerate(setup["jet_names"])}
         # the weighted test functions as (m, n, t x), t the test jets of the projections,
         # for one batched product per azimuth
-        stacked = np.stack([tests[k] * scale[..., None] for k in _AERO_TESTS])  # (t, m, x, n)
-        t_, m_, X_, n_ = stacked.shape
-        setup["tests_by_node"] = np.ascontiguousarray(stacked.transpose(1, 3, 0, 2)).reshape(
-            m_, n_, t_ * X_
-        )
+        # (each test jet's shape values times the weights in the rows of its family)
+        m, X = x.shape
+        by_node = np.zeros((m, self.n, len(_AERO_TESTS), X))
+        for t, name in enumerate(_AERO_TESTS):
+            f = name[0]
+            o = self.offsets[f]
+            weighted = shapes[(f, int(name[1:]))] * scale[..., None]  # (m, x, count_f)
+            by_node[:, o : o + self.counts[f], t] = weighted.transpose(0, 2, 1)
+        setup["tests_by_node"] = by_node.reshape(m, self.n, len(_AERO_TESTS) * X)
         return setup
 
     def dense_jets(self, setup: dict[str, Any]) -> np.ndarray:
@@ -505,22 +540,23 @@ class Assembly:
         S, J, loads, D = self._flow_derivatives(psi, z)
         shape = D.shape[2:]
         L0 = {
-            k: np.broadcast_to(np.asarray(getattr(loads, k), dtype=float), shape)
-            for k in LOAD_NAMES
+            k: broadcast_view(np.asarray(getattr(loads, k), dtype=float), shape) for k in LOAD_NAMES
         }
         dK = gen.aero_kinematics_jacobian(J, S["params"], self.mu, S["spsi"], S["cpsi"], S["lam"])
         index = S["jet_index"]
         # d load / d jet_a = sum_f d load / d flow_f  d flow_f / d jet_a (sparse in (f, a)),
-        # all three loads at once: dL[a] is (3, m, x) in the order of LOAD_NAMES
+        # all three loads at once: dL[a] is (3, m, x) in the order of LOAD_NAMES; a flow
+        # variable the loads do not depend on (U_R for the quasi-steady model) is skipped
         dL = np.zeros((len(index), 3) + shape)
         for f, key in enumerate(FLOW_VARIABLES):
+            Df = D[:, f]
             if key == "theta":
-                dL[index["p_0_0"]] += D[:, f]
+                dL[index["p_0_0"]] += Df
             elif key == "theta_dot":
-                dL[index["p_0_1"]] += D[:, f]
-            else:
+                dL[index["p_0_1"]] += Df
+            elif Df.any():
                 for a, v in dK[key].items():
-                    dL[index[a]] += D[:, f] * v
+                    dL[index[a]] += Df * v
         row = {k: i for i, k in enumerate(LOAD_NAMES)}
         proj = gen.aero_projection(J)
         if tuple(proj) != _AERO_TESTS:  # pragma: no cover - fixed by the generated tables
@@ -530,7 +566,7 @@ class Assembly:
         nt = len(proj)
         m, X = shape
         dens = np.empty((m, nt, X))
-        ddens = np.zeros((len(index), m, nt, X))  # (a, m, t, x): contiguous per jet
+        ddens = np.empty((len(index), m, nt, X))  # (a, m, t, x): contiguous per jet
         for t, (te, coefs) in enumerate(proj.items()):
             d = 0.0
             dd = 0.0
@@ -544,14 +580,28 @@ class Assembly:
             dens[:, t] = d
         tests = S["tests_by_node"]  # (m, n, t x)
         forces = (tests @ dens.reshape(m, nt * X, 1))[:, :, 0]
-        # E[m, k, t, x] = sum_a ddens[a, m, t, x] B[a, m, x, k]: each jet fills the block
-        # of its family's coordinates k with its shape values (x innermost: long loops)
-        E = np.zeros((m, 3 * self.n, nt, X))
+        # E[m, k, t, x] = sum_a ddens[a, m, t, x] B[a, m, x, k] over the q and q' columns k
+        # (the loads have no q'' terms: those columns of the Jacobian are zero): each jet
+        # fills the block of its family's coordinates with its shape values (x innermost:
+        # long loops), the first jet of a block by a product into it
+        n2 = 2 * self.n
+        # (not zeroed when the jets' blocks cover every column: each is written first)
+        E = (np.empty if S["jets_cover"] else np.zeros)((m, n2, nt * X))
+        ddens = ddens.reshape(len(index), m, 1, nt * X)
+        filled = set()
         for a, (_name, col, sh) in enumerate(S["jet_blocks"]):
-            cnt = sh.shape[-1]
-            E[:, col : col + cnt] += S["jet_shapes_T"][a][:, :, None, :] * ddens[a][:, None]
+            if not sh.shape[-1]:  # a family without modes (flap-lag's torsion)
+                continue
+            block = E[:, col : col + sh.shape[-1]]
+            product = (S["jet_shapes_tiled"][a], ddens[a])
+            if col in filled:
+                block += np.multiply(*product)
+            else:
+                np.multiply(*product, out=block)
+                filled.add(col)
         # jac[m, i, k] = sum_{t, x} tests[m, i, t x] E[m, k, t x]
-        jac = tests @ E.reshape(m, 3 * self.n, nt * X).transpose(0, 2, 1)
+        jac = np.zeros((m, self.n, 3 * self.n))
+        jac[:, :, :n2] = tests @ E.transpose(0, 2, 1)
         return forces, jac
 
     def _flow_derivatives(self, psi: np.ndarray, z: np.ndarray):
@@ -579,8 +629,7 @@ class Assembly:
         S, J, loads, D = self._flow_derivatives(psi, z)
         shape = D.shape[2:]
         L0 = {
-            k: np.broadcast_to(np.asarray(getattr(loads, k), dtype=float), shape)
-            for k in LOAD_NAMES
+            k: broadcast_view(np.asarray(getattr(loads, k), dtype=float), shape) for k in LOAD_NAMES
         }
         dL = {k: D[i] for i, k in enumerate(LOAD_NAMES)}
         return S, J, L0, dL, shape
@@ -588,15 +637,8 @@ class Assembly:
     # -- the equations -------------------------------------------------------------------------
     def structural(self, psi: np.ndarray, z: np.ndarray | None = None, *, jacobian: bool = True):
         """Structural-inertial forces (m, n) and Jacobian (m, n, 3n) at modal jets z (m, 3n)."""
-        A = self._time_functions_on(psi)
+        A, F, K = self._linear_structure_on(psi)
         m, n, n3 = A.shape[0], self.n, 3 * self.n
-        r = A.shape[1]
-        K = (A @ self.K.reshape(r, n * n3)).reshape(m, n, n3)
-        root = getattr(self.modes, "root_stiffness", None)
-        if root is not None:  # a rigid blade's root springs (rotorlab.blade.rigid)
-            th = self.coupling * self.pitch.theta(np.atleast_1d(psi))
-            K[:, :, :n] -= root(np.cos(th), np.sin(th), self.offsets, self.counts)
-        F = A @ self.F
         if z is None:
             return F, K
         # Q(z, z) with the time functions applied after contracting z (BLAS products), over
@@ -651,6 +693,19 @@ _AERO_SHAPES = frozenset(
     [(a.split("_")[0], int(a.split("_")[1])) for a in gen.AERO_JETS]
     + [(t[0], int(t[1:])) for t in _AERO_TESTS]
 )
+
+
+def _family_shape(fam: Any, nodes: np.ndarray, k: int, bases: dict) -> np.ndarray:
+    """``fam.shape(nodes, k)``, (count, nodes), with the non-rotating basis functions of a
+    :class:`~rotorlab.blade.modes.ModeFamily` evaluated once for the families that share
+    them (flap and lag: the same cantilever functions, kept in ``bases``): mode i is
+    ``sum_j coefficients[j, i] B_j(x)``, the same products as ``shape``."""
+    if not isinstance(fam, ModeFamily):  # e.g. a rigid blade's modes
+        return fam.shape(nodes, k)
+    key = (fam.name == "torsion", fam.basis_size, k)  # ModeFamily.basis's choice of functions
+    if key not in bases:
+        bases[key] = fam.basis(np.atleast_1d(span_stations(nodes)), k)
+    return fam.coefficients.T @ bases[key]
 
 
 def gen_fields() -> dict[str, int]:
