@@ -362,6 +362,71 @@ def aero_kinematics_jacobian(J, p, mu, spsi, cpsi, lam):
     }
 
 
+def aero_kinematics_constants(p, mu, spsi, cpsi, lam):
+    """The jet-independent subexpressions of ``aero_kinematics`` and ``aero_kinematics_jacobian``: ``C`` of ``aero_kinematics_from(J, C[0])`` and ``aero_kinematics_jacobian_from(J, C[1])`` (computed once per set-up)."""
+    cb = p['cb']
+    e1 = p['e1']
+    sb = p['sb']
+    spin = p['spin']
+    x0 = p['x0']
+    x1 = mu * spsi
+    x2 = cb * spin
+    x3 = x0 * x2
+    x4 = lam * sb
+    x5 = sb * spin
+    x6 = cpsi * mu
+    x7 = cb * x6
+    x8 = e1 * spin
+    x9 = cb ** 2 * x8
+    x10 = sb ** 2 * x8
+    x15 = cb * lam
+    x18 = sb * x6
+    k0 = cb * cpsi * mu
+    k1 = cpsi * mu * sb
+    k2 = 1 / 2 * lam * sb
+    d0 = -sb * spin
+    d1 = -cb ** 2 * e1 * spin
+    d2 = e1 * sb ** 2 * spin
+    d3 = -cb * cpsi * mu
+    d4 = cb * spin * x0
+    return (k0, k1, k2, x1, x2, x3, x4, x5, x7, x9, x10, x15, x18,), (d0, d1, d2, d3, d4, k0, k1, x0, x1, x2, x4, x5, x15,)
+
+
+def aero_kinematics_from(J, C):
+    """``aero_kinematics`` with the constants ``C`` of ``aero_kinematics_constants``."""
+    k0, k1, k2, x1, x2, x3, x4, x5, x7, x9, x10, x15, x18, = C
+    v_0_0 = J['v_0_0']
+    v_0_1 = J['v_0_1']
+    v_1_0 = J['v_1_0']
+    w_0_0 = J['w_0_0']
+    w_0_1 = J['w_0_1']
+    w_1_0 = J['w_1_0']
+    x11 = v_1_0 ** 2
+    x12 = 1 / 2 * x11
+    x13 = v_1_0 * x1
+    x14 = v_1_0 * x3
+    x16 = w_1_0 ** 2
+    x17 = 1 / 2 * x16
+    x19 = v_1_0 * x9
+    x20 = v_1_0 * x10
+    U_T = v_0_0 * v_1_0 * x2 + v_0_1 - v_1_0 * x4 + v_1_0 * x7 - w_0_0 * x5 - x1 * x12 + x1 - x10 * x12 + x10 - x12 * x3 - x12 * x9 + x3 + x9
+    U_P = k0 * w_1_0 + x15 + x2 * v_0_0 * w_1_0 + k1 + x5 * v_0_0 + w_0_1 - w_1_0 * x13 - w_1_0 * x14 - w_1_0 * x19 - w_1_0 * x20 - w_1_0 * x4 - x15 * x17 - x17 * x18
+    U_R = k0 + x2 * v_0_0 + k2 * x11 + k2 * x16 + x5 * v_1_0 * w_0_0 - v_0_0 * w_1_0 * x5 - v_0_1 * v_1_0 - w_0_1 * w_1_0 - w_1_0 * x15 - w_1_0 * x18 - x12 * x7 - x13 - x14 - x17 * x7 - x19 - x20 - x4
+    return (U_T, U_P, U_R)
+
+
+def aero_kinematics_jacobian_from(J, C):
+    """``aero_kinematics_jacobian`` with the constants ``C`` of ``aero_kinematics_constants``."""
+    d0, d1, d2, d3, d4, k0, k1, x0, x1, x2, x4, x5, x15, = C
+    v_0_0 = J['v_0_0']
+    v_0_1 = J['v_0_1']
+    v_1_0 = J['v_1_0']
+    w_0_0 = J['w_0_0']
+    w_0_1 = J['w_0_1']
+    w_1_0 = J['w_1_0']
+    return {'U_T': {'w_0_0': d0, 'v_0_0': x2 * v_1_0, 'v_0_1': 1, 'v_1_0': d1 * v_1_0 + k0 + x2 * v_0_0 - x2 * v_1_0 * x0 - d2 * v_1_0 - x4 - x1 * v_1_0}, 'U_P': {'w_0_1': 1, 'w_1_0': d1 * v_1_0 + k0 - x15 * w_1_0 + x2 * v_0_0 - x2 * v_1_0 * x0 - k1 * w_1_0 - d2 * v_1_0 - x4 - x1 * v_1_0, 'v_0_0': x2 * w_1_0 + x5, 'v_1_0': d1 * w_1_0 - x2 * w_1_0 * x0 - d2 * w_1_0 - x1 * w_1_0}, 'U_R': {'w_0_0': x5 * v_1_0, 'w_0_1': -w_1_0, 'w_1_0': d3 * w_1_0 - x15 - k1 + x4 * w_1_0 - x5 * v_0_0 - w_0_1, 'v_0_0': x2 - x5 * w_1_0, 'v_0_1': -v_1_0, 'v_1_0': d1 - k0 * v_1_0 - d4 - d2 + x4 * v_1_0 - x1 + x5 * w_0_0 - v_0_1}}
+
+
 def aero_projection_jacobian(J):
     """{test jet: {load: {jet: d coefficient / d jet}}}."""
     v_1_0 = J['v_1_0']

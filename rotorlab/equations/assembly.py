@@ -300,11 +300,6 @@ class Assembly:
                 A *= col[:, None] ** powers[None, :]
         return A
 
-    def _time_functions_on(self, psi: np.ndarray) -> np.ndarray:
-        """:meth:`time_functions` of the assembly's monomials, kept for the last azimuth grid
-        (a point's systems are all assembled on the same samples); read-only."""
-        return self._linear_structure_on(psi)[0]
-
     def _linear_structure_on(self, psi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The time functions A (m, r), the structural forcing F (m, n) and the linear
         Jacobian K (m, n, 3n) on the azimuths ``psi``, kept for the last grid (a point's
@@ -490,7 +485,7 @@ class Assembly:
     def section_flow(self, S: dict[str, Any], J: dict[str, np.ndarray]) -> Any:
         """The :class:`~rotorlab.aero.SectionFlow` at the aerodynamic nodes of the set-up
         ``S`` for the jets ``J`` (the generated kinematics, pitch plus elastic twist)."""
-        U_T, U_P, U_R = gen.aero_kinematics(J, S["params"], self.mu, S["spsi"], S["cpsi"], S["lam"])
+        U_T, U_P, U_R = gen.aero_kinematics_from(J, self._kinematics_constants(S)[0])
         return SectionFlow(
             x=S["radial"],
             U_T=U_T,
@@ -502,6 +497,17 @@ class Assembly:
             ac_offset=S["ac_offset"],
             reversed=S["reversed"],
         )
+
+    def _kinematics_constants(self, S: dict[str, Any]) -> tuple:
+        """The jet-independent parts of the generated kinematics and their Jacobian on the
+        set-up ``S`` (``aero_kinematics_constants``), computed once per set-up: the
+        ``aero_kinematics_from`` and ``aero_kinematics_jacobian_from`` of the jets then give
+        the values of ``aero_kinematics`` and ``aero_kinematics_jacobian``."""
+        if "kinematics" not in S:
+            S["kinematics"] = gen.aero_kinematics_constants(
+                S["params"], self.mu, S["spsi"], S["cpsi"], S["lam"]
+            )
+        return S["kinematics"]
 
     def _aero_from_jets(self, S: dict[str, Any], J: dict[str, np.ndarray]) -> np.ndarray:
         """Aerodynamic generalised forces from the jets on the aerodynamic nodes."""
@@ -542,7 +548,7 @@ class Assembly:
         L0 = {
             k: broadcast_view(np.asarray(getattr(loads, k), dtype=float), shape) for k in LOAD_NAMES
         }
-        dK = gen.aero_kinematics_jacobian(J, S["params"], self.mu, S["spsi"], S["cpsi"], S["lam"])
+        dK = gen.aero_kinematics_jacobian_from(J, self._kinematics_constants(S)[1])
         index = S["jet_index"]
         # d load / d jet_a = sum_f d load / d flow_f  d flow_f / d jet_a (sparse in (f, a)),
         # all three loads at once: dL[a] is (3, m, x) in the order of LOAD_NAMES; a flow

@@ -64,6 +64,8 @@ from pathlib import Path
 
 import sympy as sp
 
+from rotorlab.equations.hoisting import set_up_kinematics_code
+
 # ---------------------------------------------------------------------------------------
 # symbols
 # ---------------------------------------------------------------------------------------
@@ -589,7 +591,8 @@ def generate(hub=None, header: str = HEADER) -> str:
     lines = _table_code(hub, header, tables)
     lines += _coefficient_code(coefs)
     keys = tuple(aero)
-    lines += _kinematics_code(aero, keys, jet_names)
+    kinematics = _kinematics_code(aero, keys, jet_names)
+    lines += kinematics
     loads = [proj] + ([] if hub is None else [built[4]])
     used = sorted(
         {str(s) for e in aero.values() for s in e.free_symbols}
@@ -605,7 +608,10 @@ def generate(hub=None, header: str = HEADER) -> str:
     )
     # derivatives of the kinematics and of the projections w.r.t. the jets
     jets_used = [sp.Symbol(u) for u in used]
-    lines += _kinematics_jacobian_code(aero, keys, jets_used, jet_names)
+    jacobian = _kinematics_jacobian_code(aero, keys, jets_used, jet_names)
+    lines += jacobian
+    if hub is None:  # the blade's kinematics with their set-up constants computed once
+        lines += set_up_kinematics_code(kinematics[:-2], jacobian[:-2], jet_names)
     lines += _projection_jacobian_code(
         "aero_projection", "{test jet: {load: {jet: d coefficient / d jet}}}", proj, jets_used
     )
