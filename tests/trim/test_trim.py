@@ -688,9 +688,10 @@ def test_tight_tolerance_integrator_agrees():
 def test_quasi_newton_converges_superlinearly_on_few_evaluations():
     """Broyden-updated Newton (rotorlab.trim.base): one forward-difference Jacobian, then
     superlinear convergence: once the scaled residual is below 1e-5 every step gains more
-    than two decades until round-off (measured: 1.9e-6 -> 2.6e-9 -> 2.4e-12 -> 1.1e-14),
-    on 14 evaluations of the residuals where Newton with a central-difference Jacobian at
-    every iteration took 34 (1 + 3 x (10 + 1))."""
+    than two decades until round-off (measured from the zero-hub-moment start since
+    3c7f133: 3.1e-6 -> 4.2e-8 -> 6.1e-11 -> 1.4e-15; from a zero cyclic 1.9e-6 -> 2.6e-9 ->
+    2.4e-12 -> 1.1e-14), on 12 evaluations of the residuals (14 from a zero cyclic) where
+    Newton with a central-difference Jacobian at every iteration took 34 (1 + 3 x (10 + 1))."""
     r = trim(CASE, "propulsive", mu=0.3, tol=1e-16)
     h = [x / 0.005 for x in r.diagnostics["history"]]
     tail = [v for v in h if 1e-13 < v < 1e-5]
