@@ -31,7 +31,7 @@ from rotorlab.periodic import PeriodicResponse
 from rotorlab.periodic.response import spline_interpolant
 from rotorlab.registry import plugin_getter
 from rotorlab.trim.base import TrimContext, TrimProcedure
-from rotorlab.trim.model import TrimModel
+from rotorlab.trim.model import TrimModel, close
 from rotorlab.trim.modes import flap_mode_of
 from rotorlab.trim.result import FlapHarmonics, TrimResult
 from rotorlab.trim.settings import PART_GROUPS, TrimSettings
@@ -118,7 +118,7 @@ def route_options(
 def _harmonics_from(resp: Any, n_harmonics: int) -> FlapHarmonics:
     nodes = np.asarray(resp.psi, dtype=float)
     m = nodes.size
-    uniform = np.allclose(nodes, 2.0 * np.pi * np.arange(m) / m, atol=1e-12)
+    uniform = close(nodes, 2.0 * np.pi * np.arange(m) / m)
     if uniform and m > 2 * n_harmonics:
         g = np.asarray(resp.q)[:, 0]
     else:

@@ -119,6 +119,14 @@ def _shapes_on(mode: FlapMode, quad: SpanQuadrature) -> tuple[np.ndarray, np.nda
     return out[0], out[1]
 
 
+_NO_PITCH = PitchSchedule()  # no control or higher-harmonic pitch
+
+
+def close(a: np.ndarray, b: np.ndarray, rtol: float = 1e-5, atol: float = 1e-12) -> bool:
+    """``np.allclose(a, b, rtol, atol)`` of finite arrays, without its overhead."""
+    return bool(np.all(np.abs(a - b) <= atol + rtol * np.abs(b)))
+
+
 def _mirror_rows(psi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Rows ``r`` of the azimuths ``psi`` and, for every azimuth, its row ``back``
     (``psi[r[back[j]]]`` has the sine of ``psi[j]``): on a uniform grid from 0 with an even
@@ -127,7 +135,7 @@ def _mirror_rows(psi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     m = psi.size
     j = np.arange(m)
     step = 2.0 * np.pi / m if m else 0.0
-    if m < 4 or m % 2 or psi[0] != 0.0 or not np.allclose(psi, step * j, rtol=0.0, atol=1e-12):
+    if m < 4 or m % 2 or psi[0] != 0.0 or not close(psi, step * j, rtol=0.0):
         return j, j
     rep = np.minimum(j, (m // 2 - j) % m)  # the smaller index of each mirror pair
     rows = np.unique(rep)
@@ -232,7 +240,9 @@ class TrimModel:
         pc = self.psi[:, None]
         # cos psi, sin psi and the fixed (higher-harmonic) pitch and its rate on the grid
         higher = PitchSchedule(higher_harmonic=self.pitch_fixed.higher_harmonic)
-        self._pitch_grid = (np.cos(pc), np.sin(pc), higher.theta(pc), higher.theta_dot(pc))
+        fixed = (higher.theta(pc), higher.theta_dot(pc)) if higher != _NO_PITCH else None
+        fixed = fixed or (np.zeros_like(pc),) * 2  # no theta_H: its series is exactly 0
+        self._pitch_grid = (np.cos(pc), np.sin(pc), *fixed)
         self._load_weights = self._coefficient_weights()
         self._fixed_motion = None
         if motion is not None:
@@ -346,7 +356,9 @@ class TrimModel:
         )[:, back]
         c, s = np.cos(psi), np.sin(psi)
         higher = self.pitch_fixed
-        fixed = i_twist + higher.theta(psi) * i_theta + higher.theta_dot(psi) * i_rate
+        fixed = i_twist
+        if higher != _NO_PITCH:  # (with none, the series below are exactly 0)
+            fixed = fixed + higher.theta(psi) * i_theta + higher.theta_dot(psi) * i_rate
         F = np.stack(
             [i_theta, c * i_theta - s * i_rate, s * i_theta + c * i_rate, i_P, c * i_Px, s * i_Px]
             + [fixed * np.ones_like(psi)],
@@ -501,7 +513,7 @@ class TrimModel:
         nodes = np.asarray(resp.psi, dtype=float)
         m = nodes.size
         step = 2.0 * np.pi / m
-        uniform = m > 0 and np.allclose(nodes, nodes[0] + step * np.arange(m), atol=1e-12)
+        uniform = m > 0 and close(nodes, nodes[0] + step * np.arange(m))
         uniform = uniform and abs(nodes[0]) < 1e-12
         strides = [s for s in range(1, m + 1) if m % s == 0 and (m // s) % 2 == 0]
         strides = [s for s in strides if m // s >= self.n_psi]
