@@ -76,8 +76,12 @@ def structural_columns(
 
 def label_exponents(model: Any, eigenvectors: np.ndarray) -> np.ndarray:
     """Index of the modal coordinate of each exponent (columns of ``eigenvectors``)."""
-    frac = _energies(model, np.asarray(eigenvectors))  # (n_dof, 2 n_dof)
-    n = model.n_dof
+    return _labels(_energies(model, np.asarray(eigenvectors)))
+
+
+def _labels(frac: np.ndarray) -> np.ndarray:
+    """:func:`label_exponents` from the energy fractions ``(n_dof, 2 n_dof)``."""
+    n = frac.shape[0]
     cost = -np.concatenate([frac, frac], axis=0).T  # exponents x (each coordinate twice)
     rows, cols = linear_sum_assignment(cost)
     out = np.empty(frac.shape[1], dtype=int)
@@ -245,8 +249,8 @@ def floquet_stability(model: Any, system: Any, solver: Any, *, k: int = 0) -> St
         ]
         aero.sort(key=lambda e: -e.real)
         lam, V, index = lam[cols], V[:, cols], index[cols]
-    labels = label_exponents(model, V)
     frac = _energies(model, V)
+    labels = _labels(frac)
     avg = _averaged_frequencies(model, system, labels)
     hint = np.where(np.isfinite(avg[labels]), avg[labels], model.modal_frequencies[labels])
     omega = resolve_frequencies(lam, fl.period, hint=hint)

@@ -23,7 +23,11 @@ __all__ = [
     "step_limit",
     "expm_batched",
     "matvec",
+    "as_columns",
     "check_unique_periodic",
+    "column_sums",
+    "compose_affine",
+    "rk_gill_affine_maps",
     "rk_gill_step_maps",
     "taylor_expm",
     "tree_product",
@@ -276,6 +280,18 @@ def check_finite_result(method: str, **arrays: Any) -> None:
             )
 
 
+def column_sums(X: np.ndarray) -> np.ndarray:
+    """The column sums of ``|X_k|`` for a stack ``X (N, n, m)``: ``(N, m)``, whose row
+    maxima are the 1-norms ``||X_k||_1``.
+
+    Summed over a leading axis of a transposed copy: numpy's sum over the middle axis of
+    ``(N, n, m)`` runs one short inner loop per column (``N m`` of them) and costs twice
+    as much for the 4..14-state stacks of a sweep; the sums are the same numbers (the rows
+    added one after the other in both).
+    """
+    return np.ascontiguousarray(np.abs(X).transpose(1, 0, 2)).sum(axis=0)
+
+
 def matvec(A: np.ndarray, v: np.ndarray) -> np.ndarray:
     """Batched matrix-vector product ``A[m] @ v[m]`` for ``(M, n, n)`` and ``(M, n)``."""
     return (A @ v[..., None])[..., 0]
@@ -317,8 +333,9 @@ def expm_batched(X: np.ndarray) -> np.ndarray:
     ``X^2, X^3, X^4``, then Horner in ``X^4``: 6 batched products), with one scaling
     ``2^-s`` for the stack chosen from ``alpha = max(d_4, d_5)``,
     ``d_p = max_j ||X_j^p||_1^(1/p)`` (Al-Mohy and Higham 2009, Theorem 4.2: the truncation
-    error is bounded by the scalar series at ``alpha``; one more product for ``X^5``) so
-    that ``alpha / 2^s <= 0.8``; then ``s`` batched squarings.  The powers live in one
+    error is bounded by the scalar series at ``alpha``; one more product for ``X^5``,
+    skipped when the bound ``d_5 <= (||X^2|| ||X^3||)^(1/5)`` already gives the ``s`` of
+    ``d_4``) so that ``alpha / 2^s <= 0.8``; then ``s`` batched squarings.  The powers live in one
     preallocated ``(4, N, n, n)`` buffer and each Horner block
     ``c_0 I + c_1 X + c_2 X^2 + c_3 X^3`` is one pass over it (a ``(3,) @ (3, N n^2)``
     product), which keeps the kernel arithmetic-bound: at ``n = 60`` about 100 us per
@@ -344,18 +361,26 @@ def expm_batched(X: np.ndarray) -> np.ndarray:
     np.matmul(P[1], X, out=P[2])
     np.matmul(P[1], P[1], out=P[3])
 
-    def d(Q: np.ndarray, p: int) -> float:
-        return float(np.max(np.abs(Q).sum(axis=-2))) ** (1.0 / p)
+    def norm(Q: np.ndarray) -> float:  # max_j ||Q_j||_1
+        return float(np.max(column_sums(Q)))
 
-    alpha = max(d(P[3], 4), d(P[3] @ X, 5))
-    if not np.isfinite(alpha):
+    def squarings(alpha: float) -> int:
+        return 0 if alpha <= _EXPM_THETA else int(np.ceil(np.log2(alpha / _EXPM_THETA)))
+
+    n4 = norm(P[3])
+    # d_5 <= (||X^2|| ||X^3||)^(1/5): when that bound asks for the squarings d_4 does,
+    # d_5 cannot ask for more and X^5 is not needed (the same s, the same result)
+    bound = max(n4 ** (1.0 / 4), (norm(P[1]) * norm(P[2])) ** (1.0 / 5))
+    if not np.isfinite(bound):
         raise ConvergenceError(
             "matrix exponential: the matrices are too large to exponentiate (the powers of "
-            f"a matrix of norm {float(np.max(np.abs(X).sum(axis=-2))):.3g} overflow floating "
-            "point): the system's stiffness or frequency is beyond what a step resolves",
-            norm=float(np.max(np.abs(X).sum(axis=-2))),
+            f"a matrix of norm {norm(X):.3g} overflow floating point): the system's "
+            "stiffness or frequency is beyond what a step resolves",
+            norm=norm(X),
         )
-    s = 0 if alpha <= _EXPM_THETA else int(np.ceil(np.log2(alpha / _EXPM_THETA)))
+    s = squarings(bound)
+    if s > squarings(n4 ** (1.0 / 4)):  # alpha = max(d_4, d_5) of the theorem
+        s = squarings(max(n4 ** (1.0 / 4), norm(P[3] @ X) ** (1.0 / 5)))
     if s:
         f = 0.5**s
         for p in range(4):
@@ -453,24 +478,56 @@ def rk_gill_step_maps(
         ``(M, n)``.
     """
     n = A0.shape[-1]
-    eye = np.eye(n)
+    G = rk_gill_affine_maps(A0, Am, A1, *(as_columns(f) for f in (f0, fm, f1)), h)
+    return G[..., :n], (G[..., n] if f0.ndim == 2 else G[..., n:])
 
-    K1, c1 = A0, f0
-    Y2 = eye + (h * GILL_A21) * K1
-    K2 = Am @ Y2
-    c2 = _apply(Am, (h * GILL_A21) * c1) + fm
-    Y3 = eye + h * (GILL_A31 * K1 + GILL_A32 * K2)
-    d3 = h * (GILL_A31 * c1 + GILL_A32 * c2)
-    K3 = Am @ Y3
-    c3 = _apply(Am, d3) + fm
-    Y4 = eye + h * (GILL_A42 * K2 + GILL_A43 * K3)
-    d4 = h * (GILL_A42 * c2 + GILL_A43 * c3)
-    K4 = A1 @ Y4
-    c4 = _apply(A1, d4) + f1
+
+def as_columns(f: np.ndarray) -> np.ndarray:
+    """Forcing vectors ``(M, n)`` as one column ``(M, n, 1)``; columns ``(M, n, r)`` as
+    they are."""
+    return f[..., None] if f.ndim == 2 else f
+
+
+def rk_gill_affine_maps(
+    A0: np.ndarray,
+    Am: np.ndarray,
+    A1: np.ndarray,
+    F0: np.ndarray,
+    Fm: np.ndarray,
+    F1: np.ndarray,
+    h: float,
+) -> np.ndarray:
+    r"""The Runge-Kutta-Gill step maps of :func:`rk_gill_step_maps` as one array
+    ``G = [R | r]`` of shape ``(M, n, n + c)`` for ``c`` forcing columns ``F (M, n, c)``:
+    ``q_{j+1} = G_j [q_j; I_c]``.
+
+    Each stage derivative is the affine map ``k_i = K_i [q; I_c]`` (``K_1 = [A_0 | F_0]``,
+    ``K_i = A Y_i + [0 | F]`` with ``Y_i`` the stage's argument as a map): the matrix and
+    the forcing of a stage in one product, 3 batched products in all.
+    """
+    n = A0.shape[-1]
+    eye = np.eye(n, n + F0.shape[-1])  # [I | 0]: the map q -> q
+
+    def stage(A: np.ndarray, Y: np.ndarray, F: np.ndarray) -> np.ndarray:
+        K = A @ Y
+        K[..., n:] += F
+        return K
+
+    K1 = np.concatenate([A0, F0], axis=-1)
+    K2 = stage(Am, eye + (h * GILL_A21) * K1, Fm)
+    K3 = stage(Am, eye + h * (GILL_A31 * K1 + GILL_A32 * K2), Fm)
+    K4 = stage(A1, eye + h * (GILL_A42 * K2 + GILL_A43 * K3), F1)
     b1, b2, b3, b4 = GILL_B
-    R = eye + h * (b1 * K1 + b2 * K2 + b3 * K3 + b4 * K4)
-    r = h * (b1 * c1 + b2 * c2 + b3 * c3 + b4 * c4)
-    return R, r
+    return eye + h * (b1 * K1 + b2 * K2 + b3 * K3 + b4 * K4)
+
+
+def compose_affine(X: np.ndarray, Y: np.ndarray) -> np.ndarray:
+    """The affine map ``X o Y`` of maps ``[Phi | p] (..., n, n + c)`` acting on
+    ``[q; I_c]``: ``[X_Phi Y_Phi | X_Phi Y_p + X_p]`` (batched over leading axes)."""
+    n = X.shape[-2]
+    out = X[..., :n] @ Y
+    out[..., n:] += X[..., n:]
+    return out
 
 
 def check_unique_periodic(
@@ -496,8 +553,10 @@ def check_unique_periodic(
             "no periodic solution can be formed",
             rcond=float("nan"),
         )
-    smin = float(np.linalg.svd(np.eye(n) - M, compute_uv=False)[-1])
-    measure = smin / (1.0 + float(np.linalg.norm(M, 2)))
+    # the singular values of I - M and of M in one call (numpy.linalg.norm(M, 2) is the
+    # largest singular value of M, computed the same way)
+    sv = np.linalg.svd(np.stack([np.eye(n) - M, M]), compute_uv=False)
+    measure = float(sv[0, -1]) / (1.0 + float(sv[1, 0]))
     if not measure >= rtol:
         mu = np.linalg.eigvals(M)
         k = int(np.argmin(np.abs(1.0 - mu)))

@@ -235,12 +235,23 @@ class FloquetResult:
     method: str
     natural_frequencies: np.ndarray | None = None
     diagnostics: dict[str, Any] = attrs.field(factory=dict)
+    #: the monodromy's eigenvectors in the order of the multipliers, not yet normalised
+    #: (:meth:`from_monodromy`; :attr:`eigenvectors` normalises them on first access)
+    _raw_eigenvectors: np.ndarray | None = attrs.field(
+        default=None, alias="raw_eigenvectors", repr=False
+    )
 
     @classmethod
     def from_monodromy(
         cls, monodromy: np.ndarray, period: float, method: str, **diagnostics: Any
     ) -> FloquetResult:
-        """Eigen-decompose a monodromy matrix into a sorted result."""
+        """Eigen-decompose a monodromy matrix into a sorted result.
+
+        One ``numpy.linalg.eig`` gives the multipliers and the eigenvectors (LAPACK
+        ``geev`` returns the same eigenvalues with or without the vectors: the Schur
+        form's diagonal is computed alike, the vectors come after it); the vectors are
+        normalised on the first access of :attr:`eigenvectors`.
+        """
         M = np.asarray(monodromy, dtype=float)
         if not np.all(np.isfinite(M)):
             raise ConvergenceError(
@@ -248,29 +259,36 @@ class FloquetResult:
                 "too fast for this step, or the step exponential's approximation is unstable)",
                 **diagnostics,
             )
-        mu = np.linalg.eigvals(M).astype(complex)
+        mu, V = np.linalg.eig(M)
+        mu = mu.astype(complex)
         lam = exponents_from_multipliers(mu, period)
         order = _sort_order(lam)
         return cls(
             multipliers=mu[order],
             exponents=lam[order],
-            eigenvectors=None,  # computed from the monodromy on first access
+            eigenvectors=None,  # normalised from raw_eigenvectors on first access
             monodromy=M,
             period=float(period),
             method=method,
             diagnostics=dict(diagnostics),
+            raw_eigenvectors=V[:, order],
         )
 
     @property
     def eigenvectors(self) -> np.ndarray:
         """``(n, n)`` Floquet modes at ``psi = 0``, column ``k`` for multiplier ``k``.
 
-        For monodromy-based results they are computed on first access (an eigenvalue
-        analysis needs only the multipliers, and the eigenvectors cost as much again),
-        then cached; each column is the eigenvector of the monodromy whose eigenvalue is
-        closest to ``multipliers[k]``.
+        For monodromy-based results they are normalised on first access, then cached;
+        each column is the eigenvector of the monodromy whose eigenvalue is
+        ``multipliers[k]`` (or, for a result made with a monodromy but without its
+        eigenvectors, closest to it).
         """
         if self._eigenvectors is None:
+            if self._raw_eigenvectors is not None:
+                V = _normalise_columns(self._raw_eigenvectors)
+                object.__setattr__(self, "_eigenvectors", V)
+                object.__setattr__(self, "_raw_eigenvectors", None)
+                return V
             if self.monodromy is None:
                 raise ConvergenceError(f"{self.method}: no eigenvectors and no monodromy")
             mu, V = np.linalg.eig(self.monodromy)

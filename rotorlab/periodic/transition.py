@@ -58,12 +58,15 @@ from rotorlab.errors import ConvergenceError, InputError
 from rotorlab.periodic._linalg import (
     MAX_STEPS,
     affine_period_map,
+    as_columns,
     check_finite_result,
     check_step,
     check_unique_periodic,
+    column_sums,
+    compose_affine,
     expm_batched,
     matvec,
-    rk_gill_step_maps,
+    rk_gill_affine_maps,
     step_limit,
     taylor_expm,
     tree_product,
@@ -152,8 +155,7 @@ def rk_gill_response(
     Ag = system.A_grid(grid)
     fg = system.f_grid(grid) if forcing is None else _forcing_columns(system, forcing, grid)
     A0, Am = Ag[0::2], Ag[1::2]
-    f0, fm = fg[0::2], fg[1::2]
-    norms = np.abs(A0).sum(axis=1).max(axis=-1)
+    norms = column_sums(A0).max(axis=-1)
     worst = int(np.argmax(norms))
     diag_step = check_step(
         system,
@@ -166,20 +168,24 @@ def rk_gill_response(
         matrices=h * Ag,
     )
     check_finite_result(method, f=fg)
+    n = system.n
+    F0, Fm = as_columns(fg[0::2]), as_columns(fg[1::2])
     A1 = np.concatenate([A0[1:], A0[:1]])  # the next step's start (np.roll by -1)
-    f1 = np.concatenate([f0[1:], f0[:1]])
-    R, r = rk_gill_step_maps(A0, Am, A1, f0, fm, f1, h)
+    F1 = np.concatenate([F0[1:], F0[:1]])
+    maps = _BlockMaps(rk_gill_affine_maps(A0, Am, A1, F0, Fm, F1, h))
     diagnostics: dict[str, Any] = {"response_steps": M, "response_step_norm": diag_step}
     if q0 is None:
-        M_rk, p_rk = affine_period_map(R, r)
+        period_map = maps.ends[-1]  # [M_rk | p_rk]
+        M_rk = period_map[:, :n]
         diagnostics["rcond"] = check_unique_periodic(
             M_rk, method, rtol=singular_tol, what="I - M_rk (Runge-Kutta-Gill period map)"
         )
-        q0 = np.linalg.solve(np.eye(system.n) - M_rk, p_rk)
+        q0 = np.linalg.solve(np.eye(n) - M_rk, period_map[:, n:])
         diagnostics["initial_condition"] = "consistent"
+    else:
+        q0 = q0[:, None]
     traj, diffs = _march_periods(
-        R,
-        r,
+        maps,
         q0,
         tol=tol,
         max_periods=max_periods,
@@ -189,12 +195,10 @@ def rk_gill_response(
     )
     diagnostics.update(periods=len(diffs), period_differences=diffs)
     check_finite_result(method, q=traj)
-    if forcing is None:
-        dq = matvec(A0, traj) + f0
-        out = traj.copy()
-    else:  # the columns' responses side by side, (M, n r)
-        dq = (A0 @ traj + f0).reshape(M, -1)
-        out = traj.reshape(M, -1).copy()
+    # (M, n) for one forcing, else the columns' responses side by side, (M, n r)
+    dq = (A0 @ traj + F0).reshape(M, -1)
+    out = traj.reshape(M, -1).copy()
+    if forcing is not None:
         diagnostics["forcing_columns"] = int(fg.shape[-1])
     psi = grid[0::2]
     return PeriodicResponse(
@@ -218,44 +222,51 @@ def _forcing_columns(system: LinearPeriodicSystem, forcing: Any, grid: np.ndarra
     return fg
 
 
-def _march(R: np.ndarray, r: np.ndarray, q0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The states ``q_0 .. q_{M-1}`` and ``q_M`` of ``q_{j+1} = R_j q_j + r_j`` (``q`` of
-    shape ``(n,)`` or ``(n, c)``), by blocks of about sqrt(M) steps: the maps from each
-    block's start to its states in batched products over the blocks, then the blocks'
-    starts in sequence (about 2 sqrt(M) array operations instead of 2 M; the products of up
-    to a block's step maps are associated differently than in a step-by-step march, which
-    changes the states at the rounding level)."""
-    M, n = R.shape[0], R.shape[1]
-    shape = q0.shape
-    q = q0.reshape(n, -1)
-    c = q.shape[1]
-    B = max(1, round(math.sqrt(M)))
-    nb = -(-M // B)
-    pad = nb * B - M
-    if pad:  # identity steps without forcing leave the state alone
-        R = np.concatenate([R, np.broadcast_to(np.eye(n), (pad, n, n))])
-        r = np.concatenate([r, np.zeros((pad,) + r.shape[1:])])
-    Rb = R.reshape(nb, B, n, n)
-    rb = r.reshape(nb, B, n, c)
-    P = np.empty((nb, B + 1, n, n))  # block start -> its state i
-    S = np.empty((nb, B + 1, n, c))
-    P[:, 0] = np.eye(n)
-    S[:, 0] = 0.0
-    for i in range(B):
-        np.matmul(Rb[:, i], P[:, i], out=P[:, i + 1])
-        np.matmul(Rb[:, i], S[:, i], out=S[:, i + 1])
-        S[:, i + 1] += rb[:, i]
-    starts = np.empty((nb + 1, n, c))
-    starts[0] = q
-    for k in range(nb):
-        starts[k + 1] = P[k, B] @ starts[k] + S[k, B]
-    traj = (P[:, :B] @ starts[:nb, None] + S[:, :B]).reshape((nb * B,) + shape)[:M]
-    return traj, starts[nb].reshape(shape)
+class _BlockMaps:
+    """The affine maps of a period of steps ``q_{j+1} = G_j [q_j; I_c]`` (``G (M, n, n + c)``,
+    :func:`~rotorlab.periodic._linalg.rk_gill_affine_maps`), composed for marching by
+    blocks of about sqrt(M) steps.
+
+    ``within[b, i]``: from the start of block ``b`` to its state ``i`` (``i < B``), built
+    for all blocks at once in ``B`` batched products; ``ends[b]``: from the period's start
+    to the end of block ``b`` (the blocks' own maps composed in sequence, ``ends[-1]`` the
+    period map ``[M | p]``).  A period's states from ``q_0`` are then two batched products
+    (:meth:`march`) instead of ``M`` steps; the products are associated differently than
+    in a step-by-step march, which changes the states at the rounding level.
+    """
+
+    def __init__(self, G: np.ndarray) -> None:
+        M, n, nc = G.shape
+        B = max(1, round(math.sqrt(M)))
+        nb = -(-M // B)
+        pad = nb * B - M
+        if pad:  # identity steps without forcing leave the state alone
+            G = np.concatenate([G, np.broadcast_to(np.eye(n, nc), (pad, n, nc))])
+        Gb = G.reshape(nb, B, n, nc)
+        P = np.empty((nb, B + 1, n, nc))
+        P[:, 0] = np.eye(n, nc)
+        for i in range(B):
+            P[:, i + 1] = compose_affine(Gb[:, i], P[:, i])
+        ends = np.empty((nb, n, nc))
+        ends[0] = P[0, B]
+        for b in range(1, nb):
+            ends[b] = compose_affine(P[b, B], ends[b - 1])
+        self.steps, self.n = M, n
+        self.within, self.ends = P[:, :B], ends
+
+    def march(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The states ``q_0 .. q_{M-1}`` ``(M, n, c)`` and ``q_M`` ``(n, c)`` from ``q``
+        ``(n, c)``."""
+        n = self.n
+        ends = self.ends
+        starts = np.concatenate([q[None], ends[:-1, :, :n] @ q + ends[:-1, :, n:]])
+        W = self.within
+        traj = W[..., :n] @ starts[:, None] + W[..., n:]
+        return traj.reshape((-1,) + q.shape)[: self.steps], ends[-1, :, :n] @ q + ends[-1, :, n:]
 
 
 def _march_periods(
-    R: np.ndarray,
-    r: np.ndarray,
+    maps: _BlockMaps,
     q0: np.ndarray,
     *,
     tol: float,
@@ -264,21 +275,21 @@ def _march_periods(
     method: str,
     step_bound: float,
 ) -> tuple[np.ndarray, list[float]]:
-    """March ``q_{j+1} = R_j q_j + r_j`` period after period from ``q0`` until successive
-    periods agree to ``tol`` (relative to max |q|): the last period's states ``(M, ...)``
-    and the relative differences of every period.
+    """March period after period from ``q0`` ``(n, c)`` until successive periods agree to
+    ``tol`` (relative to max |q|): the last period's states ``(M, n, c)`` and the relative
+    differences of every period.
 
     Raises
     ------
     ConvergenceError
         A non-finite march (overflow), or no agreement in ``max_periods``.
     """
-    M = R.shape[0]
-    q = np.asarray(q0, dtype=float).copy()
+    M = maps.steps
+    q = np.asarray(q0, dtype=float)
     diffs: list[float] = []
     for period in range(1, max_periods + 1):
-        start = q.copy()
-        traj, q = _march(R, r, q)
+        start = q
+        traj, q = maps.march(q)
         scale = max(float(np.max(np.abs(traj))), float(np.max(np.abs(q))))
         diff = float(np.max(np.abs(q - start)))
         rel = diff / scale if scale > 0 else 0.0
@@ -424,7 +435,7 @@ class _SteppedTransitionSolver(PeriodicSolver):
     def _check_step(self, system, Xs: np.ndarray, psi: np.ndarray, default: float) -> float:
         """:func:`~rotorlab.periodic._linalg.check_step` on the step matrices ``Xs``
         (``~ h A`` at the sample azimuths ``psi``)."""
-        norms = np.abs(Xs).sum(axis=1).max(axis=-1)
+        norms = column_sums(Xs).max(axis=-1)
         worst = int(np.argmax(norms))
         return check_step(
             system,
@@ -505,7 +516,7 @@ class TransitionMatrixSolver(_SteppedTransitionSolver):
             "steps": N,
             "sampling": self.sampling,
             "taylor_order": self.taylor_order,
-            "max_step_norm": float(np.max(np.abs(Ah).sum(axis=1))),
+            "max_step_norm": float(np.max(column_sums(Ah))),
             "step_spectral_bound": measured,
         }
         g = None
@@ -568,7 +579,7 @@ class Magnus4Solver(_SteppedTransitionSolver):
         k = np.sqrt(3.0) / 12.0 * h * h
         Om = 0.5 * h * (A1 + A2) + k * (A2 @ A1 - A1 @ A2)
         self._check_step(system, h * A1, psi[:N], _MAGNUS_LIMIT)
-        diag = {"steps": N, "max_step_norm": float(np.max(np.abs(Om).sum(axis=1)))}
+        diag = {"steps": N, "max_step_norm": float(np.max(column_sums(Om)))}
         if not forced:
             return expm_batched(Om), None, diag
         fg = system.f_grid(psi)
@@ -641,7 +652,7 @@ class Magnus6Solver(_SteppedTransitionSolver):
         C1 = comm(a1, a2)
         C2 = comm(a1, 2.0 * a3 + C1) / -60.0
         Om = a1 + a3 / 12.0 + comm(-20.0 * a1 - a3 + C1, a2 + C2) / 240.0
-        diag = {"steps": N, "max_step_norm": float(np.max(np.abs(Om).sum(axis=1)))}
+        diag = {"steps": N, "max_step_norm": float(np.max(column_sums(Om)))}
         X = expm_batched(Om)
         if not forced:
             return X, None, diag
