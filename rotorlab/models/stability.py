@@ -209,11 +209,9 @@ def _averaged_frequencies(model: Any, system: Any, labels: np.ndarray, n_avg: in
         cols = structural_columns(model, lam, A0)
         lam, V = lam[cols], V[:, cols]
     lab0 = label_exponents(model, V)
-    freq = np.full(model.n_dof, np.nan)
-    for j in range(model.n_dof):
-        sel = lam[lab0 == j]
-        if sel.size:
-            freq[j] = float(np.max(np.abs(sel.imag)))
+    freq = np.full(model.n_dof, -np.inf)
+    np.maximum.at(freq, lab0, np.abs(lam.imag))  # each mode's largest |imag|
+    freq[freq == -np.inf] = np.nan  # a mode without an exponent
     return freq
 
 

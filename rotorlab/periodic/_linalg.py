@@ -506,7 +506,12 @@ def rk_gill_affine_maps(
     the forcing of a stage in one product, 3 batched products in all.
     """
     n = A0.shape[-1]
-    eye = np.eye(n, n + F0.shape[-1])  # [I | 0]: the map q -> q
+    h = float(h)
+
+    def plus_eye(X: np.ndarray) -> np.ndarray:
+        """``[I | 0] + X`` in place: only the diagonal changes (a full pass saved)."""
+        X.reshape(X.shape[0], -1)[:, :: X.shape[-1] + 1] += 1.0
+        return X
 
     def stage(A: np.ndarray, Y: np.ndarray, F: np.ndarray) -> np.ndarray:
         K = A @ Y
@@ -514,11 +519,11 @@ def rk_gill_affine_maps(
         return K
 
     K1 = np.concatenate([A0, F0], axis=-1)
-    K2 = stage(Am, eye + (h * GILL_A21) * K1, Fm)
-    K3 = stage(Am, eye + h * (GILL_A31 * K1 + GILL_A32 * K2), Fm)
-    K4 = stage(A1, eye + h * (GILL_A42 * K2 + GILL_A43 * K3), F1)
-    b1, b2, b3, b4 = GILL_B
-    return eye + h * (b1 * K1 + b2 * K2 + b3 * K3 + b4 * K4)
+    K2 = stage(Am, plus_eye((h * GILL_A21) * K1), Fm)
+    K3 = stage(Am, plus_eye(h * (GILL_A31 * K1 + GILL_A32 * K2)), Fm)
+    K4 = stage(A1, plus_eye(h * (GILL_A42 * K2 + GILL_A43 * K3)), F1)
+    b1, b2, b3, b4 = (float(b) for b in GILL_B)
+    return plus_eye(h * (b1 * K1 + b2 * K2 + b3 * K3 + b4 * K4))
 
 
 def compose_affine(X: np.ndarray, Y: np.ndarray) -> np.ndarray:
