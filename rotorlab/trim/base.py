@@ -271,7 +271,7 @@ class TrimProcedure(ABC):
         Js = None  # the scaled Jacobian: finite differences, or Broyden-updated
         evaluations = 1
         jacobians = 0
-        while np.max(np.abs(r)) > self.tol:
+        while history[-1] > self.tol:  # the largest |residual| of the iterate
             if it >= self.max_iter:
                 raise self._fail(
                     f"no convergence in {self.max_iter} Newton iterations",
@@ -292,10 +292,11 @@ class TrimProcedure(ABC):
                 evaluations += z.size
                 jacobians += 1
                 dz = -np.linalg.solve(Js, r / rs) * xs
-            t, ok, z_new, r_new, c_new, l_new, used = self._line_search(ctx, z, dz, r, rs, it)
+            t, ok, z_new, r_new, c_new, l_new, used, norms = self._line_search(
+                ctx, z, dz, r, rs, it
+            )
             evaluations += used
-            norm0 = np.linalg.norm(r / rs)
-            if t == 1.0 and ok and np.linalg.norm(r_new / rs) <= 0.5 * norm0:
+            if t == 1.0 and ok and norms[1] <= 0.5 * norms[0]:
                 # Broyden's update of the scaled Jacobian with the step just taken
                 step = (z_new - z) / xs
                 change = (r_new - r) / rs
@@ -388,8 +389,9 @@ class TrimProcedure(ABC):
     def _line_search(self, ctx, z, dz, r, rs, it):
         """Backtracking on the scaled residual norm: the step ``t dz`` (t = 1, 1/2, ...
         1/64) that lowers it by the Armijo factor, or the last tried; returns t, whether
-        its residuals are finite, the new unknowns, residuals, controls and loads, and
-        the evaluations used.  A non-finite last try raises."""
+        its residuals are finite, the new unknowns, residuals, controls and loads, the
+        evaluations used and the scaled norms before and after.  A non-finite last try
+        raises."""
         norm0 = np.linalg.norm(r / rs)
         t = 1.0
         used = 0
@@ -398,11 +400,12 @@ class TrimProcedure(ABC):
             r_new, c_new, l_new = self.evaluate(ctx, z_new)
             used += 1
             ok = np.all(np.isfinite(r_new))
-            if ok and np.linalg.norm(r_new / rs) <= (1.0 - 1e-4 * t) * norm0:
+            norm = np.linalg.norm(r_new / rs)
+            if ok and norm <= (1.0 - 1e-4 * t) * norm0:
                 break
             if t < 1.0 / 64.0:
                 if not ok:
                     raise self._fail("the Newton step left the valid range", ctx, z, r, it)
                 break
             t *= 0.5
-        return t, ok, z_new, r_new, c_new, l_new, used
+        return t, ok, z_new, r_new, c_new, l_new, used, (norm0, norm)
