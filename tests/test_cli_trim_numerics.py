@@ -117,3 +117,15 @@ def test_an_out_of_range_trim_flag_names_the_key_and_shows_the_integer(flag, tex
     assert shown in message, message
     assert "expected" in message and "integer" in message and "in [" in message, message
     assert ".0;" not in message, message
+
+
+@pytest.mark.parametrize(("text", "shown"), [("2.5", "as an integer"), ("1,2", "as an integer")])
+def test_a_trim_flag_that_is_not_an_integer_is_refused_as_such(text, shown):
+    """--trim-n-psi takes an integer: 2.5 (a number) and 1,2 (a list) are refused by the
+    flag's name, saying that an integer was expected."""
+    err = io.StringIO()
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+        status = main(["trim", "--mu", str(MU), "--trim-n-psi", text])
+    assert status != 0
+    message = err.getvalue()
+    assert "--trim-n-psi" in message and shown in message and repr(text) in message, message

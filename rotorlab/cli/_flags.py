@@ -100,7 +100,8 @@ def _plain(v: Any) -> Any:
 def _one(text: str, option: str, kind: type | tuple[type, ...] = (int, float)) -> Any:
     v = parse_value(text, option)
     if isinstance(v, bool | tuple) or not isinstance(v, kind):
-        raise InputError(f"{option}: cannot read {text!r} as one number", parameter=option)
+        what = "an integer" if kind is int else "one number"  # 2.5 is a number, not an int
+        raise InputError(f"{option}: cannot read {text!r} as {what}", parameter=option)
     return v
 
 
