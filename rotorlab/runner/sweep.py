@@ -217,23 +217,23 @@ def _execute(
     ]
     mode, n_workers = _executor(workers, scheduler, len(todo), complete)
     prov = _Provenance(cf, command)
-    if mode != "processes":
-        return _run_points(
-            cf, todo, mode, n_workers, None, scheduler, out_path, done, complete, points,
-            progress, command, prov,
-        )  # fmt: skip
-    pool = _local_pool(n_workers, lock.fd if lock is not None else None, todo)
+    pool = None
+    if mode == "processes":
+        pool = _local_pool(n_workers, lock.fd if lock is not None else None, todo)
     try:
-        prov.start(then=pool.go)  # after the fork; a held worker goes when it is made
+        if pool is not None:
+            prov.start(then=pool.go)  # after the fork; a held worker goes when it is made
         return _run_points(
             cf, todo, mode, n_workers, pool, scheduler, out_path, done, complete, points,
             progress, command, prov,
         )  # fmt: skip
     except BaseException:
-        pool.stop()
+        if pool is not None:
+            pool.stop()
         raise
     finally:
-        pool.close()  # the workers exited while the table was written
+        if pool is not None:
+            pool.close()  # the workers exited while the table was written
 
 
 def _local_pool(n_workers: int, fd: int | None, todo: list[dict]) -> _LocalPool:
