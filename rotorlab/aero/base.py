@@ -63,6 +63,9 @@ FLOW_VARIABLES = ("U_T", "U_P", "U_R", "theta", "theta_dot")
 CS_STEP = 1e-30
 
 
+_FLOAT = np.dtype(float)
+
+
 def _arr(value: Any) -> np.ndarray:
     """An array of float, or of complex when the value is complex (complex step)."""
     arr = np.asarray(value)
@@ -70,9 +73,6 @@ def _arr(value: Any) -> np.ndarray:
     if arr.dtype == _FLOAT or arr.dtype.kind == "c":
         return arr
     return np.asarray(arr, dtype=float)
-
-
-_FLOAT = np.dtype(float)
 
 
 def broadcast_view(value: Any, shape: tuple) -> np.ndarray:

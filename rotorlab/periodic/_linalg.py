@@ -297,12 +297,6 @@ def matvec(A: np.ndarray, v: np.ndarray) -> np.ndarray:
     return (A @ v[..., None])[..., 0]
 
 
-def _apply(A: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """``A[m] @ v[m]`` for forcing vectors ``(M, n)`` (:func:`matvec`) or forcing columns
-    ``(M, n, r)`` (a batched matrix product)."""
-    return matvec(A, v) if v.ndim == 2 else A @ v
-
-
 def taylor_expm(X: np.ndarray, order: int) -> np.ndarray:
     r"""Truncated Taylor series :math:`\sum_{k=0}^{p} X^k / k!` of a stack ``(N, n, n)``.
 
