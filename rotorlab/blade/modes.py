@@ -304,10 +304,18 @@ class ModeFamily:
         """Highest derivative order :meth:`shape` accepts (bending 4, torsion 2)."""
         return 2 if self.name == "torsion" else 4
 
+    @property
+    def basis_key(self) -> tuple[Any, int]:
+        """What :meth:`basis` depends on besides ``(x, d)``: its function family
+        (torsion or cantilever modes) and size -- families with equal keys (flap and lag)
+        have the same basis values, which a caller may evaluate once for both."""
+        fn = torsion_modes if self.name == "torsion" else cantilever_modes
+        return fn, self.basis_size
+
     def basis(self, x: np.ndarray, d: int = 0) -> np.ndarray:
         """The non-rotating basis functions (basis, len(x)) and their derivatives."""
-        fn = torsion_modes if self.name == "torsion" else cantilever_modes
-        return fn(self.basis_size, x, d)
+        fn, size = self.basis_key
+        return fn(size, x, d)
 
     def shape(self, x: Any, d: int = 0) -> np.ndarray:
         """Mode shapes (or their ``d``-th x-derivatives) at span stations ``x``.

@@ -708,7 +708,7 @@ def _family_shape(fam: Any, nodes: np.ndarray, k: int, bases: dict) -> np.ndarra
     ``sum_j coefficients[j, i] B_j(x)``, the same products as ``shape``."""
     if not isinstance(fam, ModeFamily):  # e.g. a rigid blade's modes
         return fam.shape(nodes, k)
-    key = (fam.name == "torsion", fam.basis_size, k)  # ModeFamily.basis's choice of functions
+    key = (*fam.basis_key, k)
     if key not in bases:
         bases[key] = fam.basis(np.atleast_1d(span_stations(nodes)), k)
     return fam.coefficients.T @ bases[key]
