@@ -66,16 +66,25 @@ def write(path: str) -> None:
     print(f"{path}: {len(data)} sweeps, {count} exponents")
 
 
+def _read(path: str) -> dict:
+    try:
+        with open(path) as fh:
+            return json.load(fh)
+    except (OSError, ValueError) as exc:
+        raise SystemExit(f"{path}: not a baseline written by this script ({exc})") from None
+
+
 def compare(a_path: str, b_path: str) -> float:
-    with open(a_path) as fh:
-        a = json.load(fh)
-    with open(b_path) as fh:
-        b = json.load(fh)
+    a, b = _read(a_path), _read(b_path)
     worst = 0.0
     for name in a:
         sweep_worst = 0.0
         for pt, va in a[name].items():
-            vb = b[name][pt]
+            vb = b.get(name, {}).get(pt)
+            if vb is None:
+                print(f"{name} {pt}: not in {b_path}")
+                sweep_worst = np.inf
+                continue
             if [e[:3] for e in va["exponents"]] != [e[:3] for e in vb["exponents"]]:
                 print(f"{name} {pt}: the labels differ")
                 sweep_worst = np.inf
@@ -102,6 +111,8 @@ def main() -> None:
     c.add_argument("b")
     c.add_argument("--tolerance", type=float, default=1e-8)
     args = parser.parse_args()
+    if args.cmd == "compare" and not args.tolerance >= 0.0:  # also refuses NaN
+        parser.error(f"--tolerance: got {args.tolerance!r}; expected a number >= 0")
     if args.cmd == "write":
         write(args.out)
     else:
