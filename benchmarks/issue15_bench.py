@@ -82,7 +82,7 @@ def wall_best(cmd: list[str], repeat: int, env: dict[str, str]) -> tuple[float, 
 
 
 def sweep_seconds(text: str) -> float:
-    """The sweep time the command prints ('21 points (0 failed) in 1.9 s: ...')."""
+    """The sweep time the command prints ('21 points (0 failed) in 1.92 s: ...')."""
     found = re.findall(r"points \(\d+ failed\) in ([0-9.]+) s", text)
     if not found:
         raise RuntimeError(f"no sweep time in the output: {text[-500:]!r}")

@@ -120,7 +120,12 @@ def limit_process() -> int | None:
     if not controller:
         return None
     _process.setdefault("original", _blas_threads(controller))
-    controller.limit(limits=n, user_api="blas")  # kept: not used as a context
+    for lib in controller.lib_controllers:
+        # only where the count differs: a forked worker inherits the sweep's limit, and
+        # setting it again makes OpenBLAS start the thread pool its fork handler shut down,
+        # whose new threads spin ~0.1 s each before they sleep (issue 15)
+        if lib.user_api == "blas" and lib.num_threads != n:
+            lib.set_num_threads(n)  # kept: not a context
     _process.update(limit=n, modules=len(sys.modules))
     return n
 

@@ -219,3 +219,42 @@ def test_a_large_problem_inside_a_limited_call_gets_the_threads_back(monkeypatch
         assert max(_blas_threads()) == 1
         big.floquet(system)
         assert seen[-1] == 2 and max(_blas_threads()) == 1
+
+
+def _point_then_threads(item):
+    """In a worker: compute the point, then (OS threads, Python threads) of the process."""
+    import os
+    import threading
+
+    from rotorlab.runner.points import compute_point
+
+    rec = compute_point(item)
+    return rec["status"], len(os.listdir("/proc/self/task")), threading.active_count()
+
+
+@pytest.mark.skipif(not __import__("os").path.isdir("/proc/self/task"), reason="Linux /proc")
+def test_a_forked_worker_starts_no_blas_thread_pool(monkeypatch, two_blas_threads):
+    """Issue 15: OpenBLAS shuts its thread pool down at a fork, and a worker that set its
+    thread count again (to the 1 it had inherited) made OpenBLAS start the pool anew: one
+    thread per BLAS library, each spinning ~0.1 s of CPU before it slept -- ~0.15 s per
+    worker, on the cores the points needed (2 workers: 0.68-0.77 s of CPU for the 21-point
+    sweep, 0.56-0.64 s without).  A worker forked by a sweep (run under the limit) now
+    computes its points with no thread but its Python ones."""
+    import multiprocessing as mp
+
+    from rotorlab.cases import load
+    from rotorlab.runner import local
+
+    monkeypatch.delenv("ROTORLAB_BLAS_THREADS", raising=False)
+    monkeypatch.setattr(local, "_mp_context", lambda: mp.get_context("fork"))
+    cf = load("soft-inplane")
+    item = {"index": 0, "kind": "stability", "case": cf.data, "values": {"mu": 0.2}}
+    with limited_blas():  # as run_sweep runs (with_limited_blas)
+        pool = local._LocalPool(2, None, warm=item)
+        try:
+            answers = [pool.pool.submit(_point_then_threads, item).result() for _ in range(2)]
+        finally:
+            pool.close()
+    for status, os_threads, py_threads in answers:
+        assert status == "ok"
+        assert os_threads == py_threads, (os_threads, py_threads)

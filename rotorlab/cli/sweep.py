@@ -257,7 +257,7 @@ def _sweep(args: argparse.Namespace, helper: FigureProcess | None) -> int:
         )
     else:
         print(
-            f"{n} points ({failed} failed) in {wall:.1f} s: {written}"
+            f"{n} points ({failed} failed) in {wall:.2f} s: {written}"
             + (f", {figure}" if figure else "")
         )
     for _, row in res.failures.iterrows():

@@ -23,6 +23,7 @@ from typing import Any
 from rotorlab import results as _results
 from rotorlab._checks import check_int
 from rotorlab._folder import PLAN, FolderLock, defer_or_run
+from rotorlab._threads import with_limited_blas
 from rotorlab.errors import ClusterError, FolderError, InputError, SweepDataError
 from rotorlab.runner.cluster import _DaskPool, _scheduler_address
 from rotorlab.runner.folder import PointWriter, log_run, make_folder, prepare_folder
@@ -75,6 +76,7 @@ def _signals_interrupt() -> Iterator[None]:
             signal.signal(s, h)
 
 
+@with_limited_blas
 def run_sweep(
     case: Any = "soft-inplane",
     parameters: dict[str, Any] | None = None,
