@@ -37,11 +37,23 @@ import numpy as np
 
 import rotorlab
 from rotorlab._folder import ROWS, SIDE_FILES, os_failure, read_points, write_atomic
+from rotorlab._tabletext import column_kind, csv_text, json_number, missing
 from rotorlab.cases import dumps, loads, settings_to_dict
 from rotorlab.errors import InputError, SweepDataError
 from rotorlab.registry import registries
 
-__all__ = ["COLUMNS", "SIDE_FILES", "Results", "assemble", "load", "provenance", "save"]
+__all__ = [
+    "COLUMNS",
+    "SIDE_FILES",
+    "Results",
+    "assemble",
+    "crossing_rows",
+    "failed",
+    "load",
+    "provenance",
+    "save",
+    "table_rows",
+]
 
 #: columns of the table that the point files do not hold: kind -> column -> (type, meaning)
 _TABLE_ONLY: dict[str, dict[str, tuple[str, str]]] = {
@@ -57,6 +69,14 @@ COLUMNS: dict[str, dict[str, str]] = {
     kind: {col: meaning for col, (_, meaning) in cols.items()} for kind, cols in _TYPES.items()
 }
 _ERROR = {"error": "ErrorName: message of a failed point (empty, read as NaN, when it succeeded)"}
+#: the column types :func:`rotorlab._tabletext.csv_text` writes as :func:`_types` makes them
+_CSV_TYPES: dict[str, dict[str, str]] = {
+    kind: {
+        **{c: t for c, (t, _) in cols.items() if t in ("integer", "bool", "text")},
+        "error": "error",
+    }
+    for kind, cols in _TYPES.items()
+}
 
 
 def _pandas() -> Any:
@@ -78,7 +98,9 @@ class Results:
         The swept parameters (the first columns of the table).
     table : pandas.DataFrame
         The tidy table (columns: the parameters, those of :data:`COLUMNS` for the kind,
-        ``error``).
+        ``error``): given (``table=``, as :func:`load` does), else built from the records
+        on first use (:func:`assemble`; pandas is imported then, not before: a sweep
+        writes its folder and prints its summary from :attr:`rows`).
     provenance : dict
         See :func:`provenance`.
     records : list of dict
@@ -90,10 +112,38 @@ class Results:
 
     kind: str
     parameters: list[str]
-    table: Any
     provenance: dict[str, Any]
     records: list[dict[str, Any]] = attrs.field(factory=list)
     directory: Path | None = None
+    _table: Any = None
+    _rows: list[dict[str, Any]] | None = attrs.field(default=None, init=False, repr=False)
+
+    @property
+    def table(self) -> Any:
+        """The tidy table as a pandas DataFrame (see the class; built once, on first use)."""
+        if self._table is None:
+            object.__setattr__(self, "_table", _frame(self.rows, self.kind, self.parameters))
+        return self._table
+
+    @property
+    def has_table(self) -> bool:
+        """Whether :attr:`table` exists (given, or built by a use): else reading it
+        imports pandas and builds it from the records."""
+        return self._table is not None
+
+    @property
+    def rows(self) -> list[dict[str, Any]]:
+        """The rows of :attr:`table` without pandas: one dict per row, column -> value (a
+        missing value is absent, None or NaN), from the records (:func:`table_rows`), or
+        from the table when one was given."""
+        if self._rows is None:
+            rows = (
+                table_rows(self.records, self.kind, self.parameters)
+                if self._table is None
+                else self._table.to_dict("records")
+            )
+            object.__setattr__(self, "_rows", rows)
+        return self._rows
 
     @property
     def failures(self) -> Any:
@@ -116,7 +166,12 @@ class Results:
         < 0 to > 0 as the parameter grows) and ``estimate``, the zero of the straight line
         between the two tabulated points.  :meth:`refine_crossings` finds the roots with
         the analysis itself (:func:`rotorlab.analysis.stability_boundary`)."""
-        return crossings(self.table, self.kind, self.parameters)
+        return _crossing_frame(self.crossing_rows, self.parameters)
+
+    @property
+    def crossing_rows(self) -> list[dict[str, Any]]:
+        """The rows of :attr:`crossings` without pandas (:func:`crossing_rows`)."""
+        return crossing_rows(self.rows, self.kind, self.parameters)
 
     def refine_crossings(self, xtol: float = 1e-5) -> Any:
         """:attr:`crossings` with each root found by Brent's method on the analysis of the
@@ -132,13 +187,18 @@ class Results:
         return plot_results(self, kind=kind, **kwargs)
 
 
-def assemble(records: list[dict[str, Any]], kind: str, parameters: list[str]) -> Any:
-    """The tidy table of point records (in the order given): each record's rows with its
-    parameter values in front; a failed point is one row with its ``error`` (NaN on the
-    rows of the points that succeeded).  A stability table also flags each row whose
-    real part is positive (``unstable``)."""
-    pd = _pandas()
-    cols = [*parameters, *COLUMNS[kind], "error"]
+def _columns(kind: str, parameters: list[str]) -> list[str]:
+    """The table's columns: the swept parameters, those of the kind, ``error``."""
+    return [*parameters, *COLUMNS[kind], "error"]
+
+
+def table_rows(
+    records: list[dict[str, Any]], kind: str, parameters: list[str]
+) -> list[dict[str, Any]]:
+    """The tidy rows of point records (in the order given), without pandas: each record's
+    rows with its parameter values in front and ``error`` None; a failed point one row of
+    its parameter values and its ``error``.  A stability row also says whether its real
+    part is positive (``unstable``)."""
     rows = []
     for rec in records:
         values = {p: rec["values"].get(p) for p in parameters}
@@ -150,14 +210,26 @@ def assemble(records: list[dict[str, Any]], kind: str, parameters: list[str]) ->
             if kind == "stability":
                 row["unstable"] = bool(r["real"] > 0.0)
             rows.append(row)
-    table = pd.DataFrame(rows, columns=cols)
-    return _types(table, kind)
+    return rows
+
+
+def assemble(records: list[dict[str, Any]], kind: str, parameters: list[str]) -> Any:
+    """The tidy table (a DataFrame) of point records, in the order given: the rows of
+    :func:`table_rows` (a failed point is one row with its ``error``, NaN on the rows of
+    the points that succeeded) in the types of :func:`_types`."""
+    return _frame(table_rows(records, kind, parameters), kind, parameters)
+
+
+def _frame(rows: list[dict[str, Any]], kind: str, parameters: list[str]) -> Any:
+    pd = _pandas()
+    return _types(pd.DataFrame(rows, columns=_columns(kind, parameters)), kind)
 
 
 def _types(table: Any, kind: str) -> Any:
     """The table's columns in their types: integers as ``Int64``, ``unstable`` and
     ``converged`` as ``boolean`` (both nullable: a failed point's row has none), text as
-    ``object`` with "" on a failed row, ``error`` as ``object``, NaN when there is none."""
+    ``object`` with "" on a failed row, ``error`` as ``object``, NaN when there is none
+    (:mod:`rotorlab._tabletext` writes the same text without pandas)."""
     pd = _pandas()
     err = table["error"].astype(object)
     table["error"] = err.where(err.notna() & (err.astype(str) != ""), np.nan)
@@ -173,30 +245,64 @@ def _types(table: Any, kind: str) -> Any:
     return table
 
 
-def crossings(table: Any, kind: str, parameters: list[str]) -> Any:
-    """See :attr:`Results.crossings` (the same for a bare table)."""
-    pd = _pandas()
-    cols = ["mode", "k", *parameters[1:], "low", "high", "direction", "estimate"]
+def failed(row: dict[str, Any]) -> bool:
+    """Whether a row of :attr:`Results.rows` is a failed point's (its ``error`` a message)."""
+    err = row.get("error")
+    return not missing(err) and str(err) != ""
+
+
+def _key(v: Any) -> tuple:
+    """A sort key of a cell with missing values last (as pandas sorts and groups)."""
+    return (True, 0) if missing(v) else (False, v)
+
+
+def crossing_rows(rows: list[dict[str, Any]], kind: str, parameters: list[str]) -> list[dict]:
+    """The sign changes of :attr:`Results.crossings` from the tidy rows (:attr:`Results.rows`)
+    without pandas: one dict per crossing, its keys the columns of the DataFrame, in the
+    order of its rows (by mode, k and the other parameters, then along the first)."""
     if kind != "stability" or not parameters:
-        return pd.DataFrame(columns=cols)
+        return []
     # start-up: rotorlab.analysis (scipy, ~0.7 s) only where crossings are found
     from rotorlab.analysis.boundary import sign_changes
 
-    x = parameters[0]
-    ok = table[table["error"].isna()]
+    x, others = parameters[0], parameters[1:]
+    # a parameter's value as its column holds it (int64, float64 or object)
+    cast = {"int": int, "float": float, "object": lambda v: v}
+    kinds = {p: cast[column_kind(r.get(p) for r in rows)] for p in others}
+    nan = float("nan")  # one object: the points without a value are one line, as in pandas
+    lines: dict[tuple, list[dict[str, Any]]] = {}
+    for r in rows:
+        if failed(r):
+            continue
+        k = r.get("k")
+        key = (r.get("mode"), None if missing(k) else int(k),
+               *(nan if missing(r.get(p)) else kinds[p](r.get(p)) for p in others))  # fmt: skip
+        lines.setdefault(key, []).append(r)
     out = []
-    keys = ["mode", "k", *parameters[1:]]
-    for key, rows in ok.groupby(keys, sort=True, dropna=False):
-        rows = rows.sort_values(x, kind="stable")
-        for lo, hi, zlo, zhi, direction in sign_changes(rows[x].to_numpy(float),
-                                                        rows["real"].to_numpy(float)):  # fmt: skip
+    for key in sorted(lines, key=lambda key: tuple(_key(v) for v in key)):
+        line = sorted(lines[key], key=lambda r: _key(r.get(x)))  # stable, as pandas'
+        xs, zs = ([np.nan if missing(r.get(c)) else float(r[c]) for r in line] for c in (x, "real"))
+        for lo, hi, zlo, zhi, direction in sign_changes(xs, zs):
             est = lo if zlo == 0.0 else (hi if zhi == 0.0 else lo - zlo * (hi - lo) / (zhi - zlo))
-            out.append({**dict(zip(keys, key, strict=True)), "low": lo, "high": hi,
-                        "direction": direction, "estimate": float(est)})  # fmt: skip
-    frame = pd.DataFrame(out, columns=cols)
+            out.append({"mode": key[0], "k": key[1], **dict(zip(others, key[2:], strict=True)),
+                        "low": lo, "high": hi, "direction": direction,
+                        "estimate": float(est)})  # fmt: skip
+    return out
+
+
+def _crossing_frame(rows: list[dict[str, Any]], parameters: list[str]) -> Any:
+    """:func:`crossing_rows` as the DataFrame of :attr:`Results.crossings` (``k`` Int64)."""
+    pd = _pandas()
+    cols = ["mode", "k", *parameters[1:], "low", "high", "direction", "estimate"]
+    frame = pd.DataFrame(rows, columns=cols)
     if not frame.empty:
         frame["k"] = pd.array(frame["k"], dtype="Int64")
     return frame
+
+
+def crossings(table: Any, kind: str, parameters: list[str]) -> Any:
+    """See :attr:`Results.crossings` (the same for a bare table)."""
+    return _crossing_frame(crossing_rows(table.to_dict("records"), kind, parameters), parameters)
 
 
 def _refine(res: Results, xtol: float) -> Any:
@@ -357,6 +463,16 @@ def _folder(directory: Any) -> Path:
     return Path(directory)
 
 
+def _table_text(res: Results) -> str:
+    """The text of ``results.csv``: ``res.table.to_csv(index=False)`` -- floats as the
+    shortest text that reads back to the same number (Python's repr) -- written by pandas
+    when the table was given or built, else from :attr:`Results.rows` without pandas
+    (:func:`rotorlab._tabletext.csv_text`: the same text)."""
+    if res.has_table:
+        return res.table.to_csv(index=False)
+    return csv_text(_columns(res.kind, res.parameters), res.rows, _CSV_TYPES[res.kind])
+
+
 def save(res: Results, directory: str | Path) -> tuple[Path, Path]:
     """Write ``results.csv`` and its sidecar ``results.json`` into ``directory``.
 
@@ -371,8 +487,7 @@ def save(res: Results, directory: str | Path) -> tuple[Path, Path]:
     except OSError as exc:
         raise os_failure(f"cannot create the results folder {str(d)!r}", d, exc) from None
     csv_path, json_path = d / SIDE_FILES[0], d / SIDE_FILES[1]
-    # floats as the shortest text that reads back to the same number (Python's repr)
-    write_atomic(csv_path, res.table.to_csv(index=False))
+    write_atomic(csv_path, _table_text(res))
     failed = [
         {"index": r["index"], "values": r["values"], "error": r.get("error", "")}
         for r in res.records
@@ -389,15 +504,29 @@ def save(res: Results, directory: str | Path) -> tuple[Path, Path]:
         },
         "points": len(res.records),
         "failed": failed,
-        "crossings": _json_rows(res.crossings) if res.kind == "stability" else [],
+        "crossings": _crossings_json(res),
         "provenance": res.provenance,
     }
     write_atomic(json_path, json.dumps(side, indent=1, default=str))
     return csv_path, json_path
 
 
-def _json_rows(frame: Any) -> list[dict[str, Any]]:
-    return json.loads(frame.to_json(orient="records")) if len(frame) else []
+def _crossings_json(res: Results) -> list[dict[str, Any]]:
+    """The sidecar's ``crossings``: :attr:`Results.crossing_rows` as
+    ``json.loads(res.crossings.to_json(orient="records"))`` gave them, without pandas."""
+    return [{c: _json_value(v) for c, v in row.items()} for row in res.crossing_rows]
+
+
+def _json_value(v: Any) -> Any:
+    """A cell of the crossings as ``DataFrame.to_json`` wrote it and :func:`json.loads`
+    read it back (their floats rounded to 10 decimals: :func:`rotorlab._tabletext.json_number`)."""
+    if missing(v):
+        return None
+    if isinstance(v, bool | str):
+        return v
+    if column_kind([v]) == "int":
+        return int(v)
+    return json_number(v) if column_kind([v]) == "float" else v
 
 
 _RESUME = "'rotorlab sweep --out {d} --resume' rewrites the table and sidecar from the point files"

@@ -25,18 +25,39 @@ pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="fo
 TITLE = "soft-inplane: stability sweep"
 
 
-def test_the_helper_draws_the_figure_this_process_draws(tmp_path):
-    res = _results(2, True)
+def _drawn_by_the_helper(res, tmp_path) -> bytes:
+    """The PNG the helper draws of ``res`` (it must say it saved it)."""
     helper = FigureProcess.start()
     try:
         helper.request(res, "stability", TITLE, tmp_path / "helper.png", dpi=120)
         assert helper.draw()
     finally:
         helper.close()
+    return (tmp_path / "helper.png").read_bytes()
+
+
+def _drawn_here(res, tmp_path) -> bytes:
     fig = res.plot("stability", title=TITLE)
     save_figure(fig, tmp_path / "here.png", dpi=120)
     plt.close(fig)
-    assert (tmp_path / "helper.png").read_bytes() == (tmp_path / "here.png").read_bytes()
+    return (tmp_path / "here.png").read_bytes()
+
+
+def test_the_helper_draws_the_figure_this_process_draws(tmp_path):
+    res = _results(2, True)
+    assert _drawn_by_the_helper(res, tmp_path) == _drawn_here(res, tmp_path)
+
+
+def test_the_helper_draws_a_sweeps_figure_from_its_records(tmp_path):
+    """A sweep's results have no DataFrame (the command's process imports no pandas): the
+    helper builds the table from the records and draws the figure drawn here."""
+    from rotorlab.runner import run_sweep
+
+    res = run_sweep("soft-inplane", {"mu": [0.0, 0.1, 0.2]}, workers=1, progress=False)
+    assert not res.has_table
+    png = _drawn_by_the_helper(res, tmp_path)
+    assert not res.has_table  # the records were sent, not a table
+    assert png == _drawn_here(res, tmp_path)
 
 
 def test_a_dead_or_failing_helper_leaves_the_figure_to_the_command(tmp_path):

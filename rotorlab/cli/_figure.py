@@ -5,8 +5,9 @@ matplotlib and pandas cost about 2.7e9 instructions (~0.9 s) to import, as much 
 everything the sweep's process does before its workers start, and that process is
 single-threaded then: the second core is idle.  :class:`FigureProcess` forks a child at
 the start of the command (before the physics is imported, so the fork is light); the
-child imports what the figure needs and waits; once the table is made the command sends
-it the table and the child draws and saves the figure, the same function
+child imports what the figure needs and waits; once the points are done the command sends
+it the records (the table is built there: the command's own process never imports
+pandas) and the child draws and saves the figure, the same function
 (:func:`rotorlab.plotting.tables.plot_results`) and the same atomic write
 (:func:`rotorlab.plotting.save_figure`) as in one process.  Anything wrong with the child
 (it died, it failed, it cannot be forked) makes :meth:`FigureProcess.draw` return False and
@@ -26,6 +27,9 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["FigureProcess"]
+
+#: what the table reads of a point's record (rotorlab.results.table_rows)
+_TABLE_KEYS = ("values", "status", "error", "rows")
 
 
 class FigureProcess:
@@ -65,8 +69,15 @@ class FigureProcess:
     def request(self, res: Any, kind: str, title: str, path: Path, dpi: int) -> None:
         """Ask for figure ``kind`` of the results ``res`` saved to ``path`` (the reply is
         read by :meth:`draw`, so that the command can go on meanwhile)."""
+        # a sweep's results have no DataFrame yet: the child builds it (this process never
+        # imports pandas) from the records, what the table reads of each
+        data = (
+            {"table": res.table}
+            if res.has_table
+            else {"records": [{k: r[k] for k in _TABLE_KEYS if k in r} for r in res.records]}
+        )
         try:
-            self.requests.send((res.kind, list(res.parameters), res.table, kind, title, path, dpi))
+            self.requests.send((res.kind, list(res.parameters), data, kind, title, path, dpi))
             self.sent = True
         except (OSError, ValueError):
             self.sent = False
@@ -108,7 +119,7 @@ def _serve(requests: Connection, replies: Connection, parent: int) -> None:
 
         matplotlib.use("Agg")
         import matplotlib.pyplot  # noqa: F401 - imported here, while the parent computes
-        import pandas  # noqa: F401 - the table arrives as a DataFrame
+        import pandas  # noqa: F401 - the table is built here (or arrives as a DataFrame)
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
@@ -124,11 +135,11 @@ def _serve(requests: Connection, replies: Connection, parent: int) -> None:
         if os.getppid() != parent:
             return
     try:
-        kind, parameters, table, figure, title, path, dpi = requests.recv()
+        kind, parameters, data, figure, title, path, dpi = requests.recv()
     except (EOFError, OSError):
         return
     try:
-        res = Results(kind=kind, parameters=parameters, table=table, provenance={})
+        res = Results(kind=kind, parameters=parameters, provenance={}, **data)
         save_figure(res.plot(figure, title=title), path, dpi=dpi)
         answer = "saved"
     except BaseException:  # noqa: BLE001 - the parent draws it and reports any error

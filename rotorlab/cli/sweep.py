@@ -138,34 +138,52 @@ def _parameters(args: argparse.Namespace) -> dict[str, Any]:
     return params
 
 
+def _ok_rows(res: Any) -> list[dict[str, Any]]:
+    """The table's rows of the points that succeeded (``Results.ok``'s, without pandas)."""
+    from rotorlab.results import failed  # start-up: as run_sweep in _sweep
+
+    return [r for r in res.rows if not failed(r)]
+
+
+def _failed_rows(res: Any) -> list[dict[str, Any]]:
+    """The table's rows of the failed points (``Results.failures``'s, without pandas)."""
+    from rotorlab.results import failed  # start-up: as run_sweep in _sweep
+
+    return [r for r in res.rows if failed(r)]
+
+
 def _summary(res: Any) -> list[str]:
+    """The least damped mode of every point at the largest k, from the table's rows (no
+    pandas: the sweep's process never imports it), then :func:`_stability_lines`."""
     if res.kind != "stability":
         return []
-    ok = res.ok
-    if ok.empty:
+    ok = _ok_rows(res)
+    if not ok:
         return []
-    kmax = int(ok["k"].max())
+    kmax = max(int(r["k"]) for r in ok)
     lines = [f"# least damped mode per point (k = {kmax})"]
-    top = ok[ok["k"] == kmax].sort_values("real", ascending=False, kind="stable")
-    top = top.groupby(res.parameters, sort=True).head(1).sort_values(res.parameters)
+    top: dict[tuple, dict[str, Any]] = {}  # per point, its first row of the largest real
+    for r in sorted((r for r in ok if int(r["k"]) == kmax), key=lambda r: r["real"], reverse=True):
+        top.setdefault(tuple(r[p] for p in res.parameters), r)
     head = " ".join(f"{p:>10}" for p in res.parameters)
     lines.append(f"{head} {'mode':<10} {'real':>11} {'imag':>9}")
-    for _, r in top.iterrows():
-        vals = " ".join(f"{r[p]:10.4g}" for p in res.parameters)
+    for point in sorted(top):
+        r = top[point]
+        vals = " ".join(f"{v:10.4g}" for v in point)
         lines.append(f"{vals} {r['mode']:<10} {r['real']:+11.6f} {r['imag']:9.5f}")
     return lines + _stability_lines(res)
 
 
 def _stability_lines(res: Any) -> list[str]:
     """Which modes cross zero and where (the table's sign changes along the first
-    parameter, results.Results.crossings), and the modes unstable without a crossing.
+    parameter, results.Results.crossing_rows), and the modes unstable without a crossing.
     The estimate is the straight line's zero between the two points, which a curved
     real part can put far off (the soft in-plane lag 2 at k = 2 on the 0.05 grid: 0.0068,
     where ``Results.refine_crossings`` finds 0.0166), so it is called linear."""
     x = res.parameters[0]
-    ok = res.ok
+    crossings = res.crossing_rows
     lines = []
-    for _, c in res.crossings.iterrows():
+    for c in crossings:
         others = ", ".join(f"{p} = {c[p]:g}" for p in res.parameters[1:])
         what = "becomes unstable" if c["direction"] == "destabilising" else "becomes stable"
         lines.append(
@@ -173,9 +191,13 @@ def _stability_lines(res: Any) -> list[str]:
             f"{c['high']:g} (linear estimate {c['estimate']:.4g})"
             + (f" at {others}" if others else "")
         )
-    crossing = {(c["mode"], int(c["k"])) for _, c in res.crossings.iterrows()}
-    for (mode, k), rows in ok.groupby(["mode", "k"], sort=True):
-        if (mode, int(k)) not in crossing and rows["unstable"].all():
+    crossing = {(c["mode"], int(c["k"])) for c in crossings}
+    modes: dict[tuple[str, int], bool] = {}  # (mode, k) -> unstable at every point
+    for r in _ok_rows(res):
+        key = (r["mode"], int(r["k"]))
+        modes[key] = modes.get(key, True) and bool(r["unstable"])
+    for (mode, k), unstable in sorted(modes.items()):
+        if (mode, k) not in crossing and unstable:
             lines.append(f"# {mode} (k = {k}) is unstable at every point of the sweep")
     return lines
 
@@ -231,7 +253,8 @@ def _sweep(args: argparse.Namespace, helper: FigureProcess | None) -> int:
         )
         return 128 + signum
     wall = time.perf_counter() - t0
-    failed = len(res.failures)
+    failures = _failed_rows(res)
+    failed = len(failures)
     n = len(res.records)
     figure = None
     if not args.no_plot and n > failed:
@@ -260,7 +283,7 @@ def _sweep(args: argparse.Namespace, helper: FigureProcess | None) -> int:
             f"{n} points ({failed} failed) in {wall:.2f} s: {written}"
             + (f", {figure}" if figure else "")
         )
-    for _, row in res.failures.iterrows():
+    for row in failures:
         vals = ", ".join(f"{p} = {row[p]:g}" for p in res.parameters)
         print(f"FAILED {vals}: {row['error']}", file=sys.stderr)
     return 1 if failed else 0

@@ -401,9 +401,10 @@ def _compute(
 
 class _Provenance:
     """A sweep's provenance (:func:`rotorlab.results.provenance`: the plugin scan, the
-    versions, the git revision) and the import of pandas for its table: about 0.4 s of
-    CPU.  Made in a thread of this process while worker processes or a cluster compute
-    the points (:meth:`start`), else when the points are done (:meth:`result`)."""
+    versions, the git revision; about 0.03 s of CPU -- the table needs no pandas, which
+    this thread used to import too).  Made in a thread of this process while worker
+    processes or a cluster compute the points (:meth:`start`), else when the points are
+    done (:meth:`result`)."""
 
     #: :meth:`starved`: below this share of a core, after at least STARVED_AFTER seconds
     STARVED_SHARE, STARVED_AFTER = 0.5, 0.1
@@ -421,7 +422,6 @@ class _Provenance:
 
         def make() -> None:
             try:
-                _results._pandas()
                 self.value = _results.provenance(self.cf, command=self.command)
             except Exception:  # noqa: BLE001 - result() makes it again and raises there
                 self.value = None
@@ -474,11 +474,11 @@ def _results_of(
             f"{list(cf.sweep.parameters)[0]!r}",
             "relabelled": track_records(ordered, list(cf.sweep.parameters)),
         }
-    table = _results.assemble(ordered, cf.sweep.kind, list(cf.sweep.parameters))
+    # the table (a DataFrame) is built from the records on first use: the folder is
+    # written from the rows, without pandas (issue 15: ~0.3 s of this process's CPU)
     res = _results.Results(
         kind=cf.sweep.kind,
         parameters=list(cf.sweep.parameters),
-        table=table,
         provenance=prov,
         records=ordered,
         directory=out_path,

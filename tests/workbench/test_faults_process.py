@@ -53,14 +53,16 @@ pytestmark = pytest.mark.skipif(
 )
 
 EXAMPLES = int(os.environ.get("ROTORLAB_FAULT_EXAMPLES", "4"))
-MUS = [0.0, 0.05, 0.1, 0.15, 0.2, 0.25]
+#: long enough that every moment below falls inside the sweep: without pandas in the
+#: sweep's process (issue 15) 6 points ended within 0.2 s of the workers' start
+MUS = [0.0, 0.04, 0.08, 0.12, 0.16, 0.2, 0.24, 0.28, 0.32, 0.36, 0.4]
 GRID = {"mu": MUS}
 KILLS: Counter = Counter()
 EXE = shutil.which("rotorlab")
 SIGNALS = ("SIGINT", "SIGTERM", "SIGHUP", "SIGKILL")
 LAUNCHERS = ("command", "run_sweep, fork", "run_sweep, fork server")
 #: when the signal is sent: once this many point files exist, plus this many seconds
-MOMENTS = ((0, 0.0), (0, 0.3), (1, 0.0), (2, 0.1), (4, 0.0))
+MOMENTS = ((0, 0.0), (0, 0.1), (1, 0.0), (2, 0.1), (4, 0.0))
 
 
 def _kill_cases(n: int) -> list[tuple[str, str, tuple[int, float]]]:
