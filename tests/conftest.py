@@ -20,6 +20,11 @@ from pathlib import Path
 import pytest
 from hypothesis import settings
 
+# The documentation site (built once per session, tutorials executed) is registered here, in
+# one place: a fixture imported into two test modules is two fixture definitions, each with
+# its own session instance -- the site was built twice, ~65 s each (issue 15, item 5).
+from tests.docs_site import docs_site  # noqa: F401 - registers the shared fixture
+
 settings.register_profile("ci", derandomize=False, print_blob=True, database=None)
 
 _SEED: dict[str, object] = {}

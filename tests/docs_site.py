@@ -7,7 +7,9 @@ The build is ``sphinx-build -W -b html docs OUT`` with myst-nb executing the tut
 its execution cache in a fresh temporary folder: a test never reuses outputs cached by an
 earlier build (they were computed with the rotorlab of that build).  Modules that use the
 fixture put their tests in the ``docs_site`` xdist group, so that ``pytest -n auto --dist
-loadgroup`` builds it on one worker only.
+loadgroup`` builds it on one worker only; the fixture is registered once, by
+``tests/conftest.py`` (a test module that imported it would define a second session fixture
+of its own, built again).
 """
 
 from __future__ import annotations

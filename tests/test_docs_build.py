@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 
 import rotorlab
-from tests.docs_site import GROUP, docs_site  # noqa: F401 - the shared fixture
+from tests.docs_site import GROUP
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.docs_site import GROUP, docs_site  # noqa: F401 - the shared fixture
+from tests.docs_site import GROUP
 
 TUTORIALS = sorted((Path(__file__).parents[1] / "tutorials").glob("*.py"))
 IN_SITE = re.compile(r"^[0-9][0-9]_.*\.py$")  # docs/conf.py include_patterns
