@@ -6,14 +6,18 @@ started by a fork server that imports rotorlab once.  A worker never outlives th
 (:func:`_die_with_sweep`), ignores Ctrl-C (the sweep handles it and ends the workers), and
 runs one BLAS thread.
 
-The schedule of 2 workers on 2 cores (issue 15 item 4): the sweep's own work -- the pandas
-import and the provenance, about 40 % of the 21-point paper sweep's compute -- runs beside
-one worker while the other waits for it (:class:`_LocalPool`), so that two things share
-the two cores throughout instead of three (which left the sweep's work for last, alone on
-one core beside an idle one); and the workers exit while the sweep writes its table
-(:meth:`_LocalPool.release`) instead of before.  The points are taken in grid order: their
-cost hardly depends on mu (best of 3 in one process, mu = 0 ... 0.4: 36-47 ms, no trend),
-so no order balances the last point better.
+The schedule of 2 workers on 2 cores (issue 15 item 4): the sweep's own work while the
+workers compute -- the provenance (the plugin scan, the versions, two git commands: ~0.03 s
+of CPU, 0.03-0.05 s of wall; until session 5 also the pandas import, ~0.3 s, which the
+sweep no longer does) -- runs beside one worker while the other waits for it
+(:class:`_LocalPool`), so that two things share the two cores instead of three; and the
+workers exit while the sweep writes its table (:meth:`_LocalPool.release`) instead of
+before.  Without pandas the hold is short, and was measured again (the 21-point paper
+sweep through ``run_sweep`` with a folder, a fresh process each, held and not held in
+turn, medians; 2026-12-21 on the shared machine): held 0.36, 0.59, 0.56 s against not
+held 0.39, 0.62, 0.65 s in runs of 5, 9 and 15 pairs -- kept.  The points are taken in
+grid order: their cost hardly depends on mu (best of 3 in one process, mu = 0 ... 0.4:
+36-47 ms, no trend), so no order balances the last point better.
 """
 
 from __future__ import annotations
@@ -184,12 +188,11 @@ class _LocalPool:
         ``warm`` first) where they are forked; ``held`` of them wait for :meth:`go` before
         their first point.
 
-        The sweep's process has work of its own while the workers compute -- the pandas
-        import and the provenance (:class:`rotorlab.runner.sweep._Provenance`), about 40 %
-        of the 21-point paper sweep's compute -- and where the workers already take every
-        core, three things sharing two cores leave that work for last, alone on one core
-        beside an idle one.  So one worker waits for it (``held``), and the cores run two
-        things at a time throughout (issue 15)."""
+        The sweep's process has work of its own while the workers compute -- the
+        provenance (:class:`rotorlab.runner.sweep._Provenance`, 0.03-0.05 s) -- and where
+        the workers already take every core, three things would share two cores.  So one
+        worker waits for it (``held``), and the cores run two things at a time (issue 15;
+        measured in the module's docstring)."""
         ctx = _mp_context()
         fork = ctx.get_start_method() == "fork"
         if fork and warm is not None:
