@@ -22,13 +22,14 @@ holds
 
 from __future__ import annotations
 
+import email.parser
 import json
 import os
 import platform
 import subprocess
 import sys
 from collections import Counter
-from importlib.metadata import PackageNotFoundError, entry_points, version
+from importlib.metadata import PackageNotFoundError, distribution, entry_points
 from pathlib import Path
 from typing import Any
 
@@ -352,13 +353,14 @@ class _PointAnalysis:
         return self.cf.with_values(v).analysis().run()
 
 
-def _git_revision() -> dict[str, Any] | None:
-    """HEAD of the git checkout rotorlab runs from (and whether it has changes), if any
-    (the two git commands run at once)."""
+def _git_start() -> list[subprocess.Popen] | None:
+    """The two git commands that say the HEAD of the git checkout rotorlab runs from and
+    whether it has changes, started at once (None where git cannot run):
+    :func:`provenance` scans the plugins while they run (issue 15: ~13 ms of waiting)."""
     here = str(Path(__file__).resolve().parent)
     commands = (["rev-parse", "HEAD"], ["status", "--porcelain", "--untracked-files=no"])
     try:
-        procs = [
+        return [
             subprocess.Popen(
                 ["git", "-C", here, *args],
                 stdout=subprocess.PIPE,
@@ -368,6 +370,13 @@ def _git_revision() -> dict[str, Any] | None:
             for args in commands
         ]
     except OSError:
+        return None
+
+
+def _git_answer(procs: list[subprocess.Popen] | None) -> dict[str, Any] | None:
+    """What the git commands of :func:`_git_start` said: ``{"revision", "modified"}``, or
+    None (not a git checkout, or no git)."""
+    if procs is None:
         return None
     answers = []
     for proc in procs:
@@ -385,6 +394,14 @@ def _git_revision() -> dict[str, Any] | None:
     return {"revision": rev, "modified": bool(dirty.strip())} if rev else None
 
 
+def _headers(dist: Any) -> Any:
+    """A distribution's metadata headers (``Name``, ``Version``: what ``dist.metadata``
+    gives) parsed without the long description that follows them (issue 15: a third of
+    the time of ``dist.version``)."""
+    text = dist.read_text("METADATA") or dist.read_text("PKG-INFO") or dist.read_text("")
+    return email.parser.Parser().parsestr(text or "", headersonly=True)
+
+
 def _plugins() -> dict[str, dict[str, str]]:
     """Every registered part: group -> name -> "object (distribution version)" (one scan
     of the installed distributions' entry points; each distribution's metadata read once)."""
@@ -400,7 +417,8 @@ def _plugins() -> dict[str, dict[str, str]]:
             elif key is not None and key in origins:
                 origin = origins[key]
             else:
-                origin = f"{dist.metadata['Name']} {dist.version}"
+                head = _headers(dist)
+                origin = f"{head['Name']} {head['Version']}"
                 if key is not None:
                     origins[key] = origin
             out.setdefault(group, {})[ep.name] = f"{ep.value} ({origin})"
@@ -411,7 +429,7 @@ def _versions() -> dict[str, str]:
     out = {"python": platform.python_version()}
     for pkg in ("numpy", "scipy", "pint", "pandas", "matplotlib", "attrs", "tqdm", "distributed"):
         try:
-            out[pkg] = version(pkg)
+            out[pkg] = _headers(distribution(pkg))["Version"]
         except PackageNotFoundError:
             continue
     return out
@@ -430,7 +448,11 @@ def provenance(
     ``platform``, ``command`` and ``runs`` (each run or resume of the sweep: start,
     finish, wall time, points computed and skipped, executor).
     """
-    s = settings_to_dict(cf.settings)
+    git = _git_start()  # the git commands run while the plugins are scanned
+    try:
+        s, plugins, versions = settings_to_dict(cf.settings), _plugins(), _versions()
+    finally:
+        revision = _git_answer(git)  # waited for (and reaped) whatever happens
     return {
         "rotorlab": rotorlab.__version__,
         "case": {"name": cf.name, "source": cf.source, "toml": dumps(cf.data)},
@@ -440,9 +462,9 @@ def provenance(
             "parameters": {k: list(v) for k, v in cf.sweep.parameters.items()},
             "points": cf.sweep.size,
         },
-        "plugins": _plugins(),
-        "versions": _versions(),
-        "git": _git_revision(),
+        "plugins": plugins,
+        "versions": versions,
+        "git": revision,
         "platform": {
             "system": platform.system(),
             "machine": platform.machine(),
