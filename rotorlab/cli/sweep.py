@@ -138,18 +138,16 @@ def _parameters(args: argparse.Namespace) -> dict[str, Any]:
     return params
 
 
-def _ok_rows(res: Any) -> list[dict[str, Any]]:
-    """The table's rows of the points that succeeded (``Results.ok``'s, without pandas)."""
+def _outcomes(res: Any) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """The table's rows of the points that succeeded and of those that failed
+    (``Results.ok``'s and ``Results.failures``', without pandas)."""
     from rotorlab.results import failed  # start-up: as run_sweep in _sweep
 
-    return [r for r in res.rows if not failed(r)]
-
-
-def _failed_rows(res: Any) -> list[dict[str, Any]]:
-    """The table's rows of the failed points (``Results.failures``'s, without pandas)."""
-    from rotorlab.results import failed  # start-up: as run_sweep in _sweep
-
-    return [r for r in res.rows if failed(r)]
+    ok: list[dict[str, Any]] = []
+    bad: list[dict[str, Any]] = []
+    for r in res.rows:
+        (bad if failed(r) else ok).append(r)
+    return ok, bad
 
 
 def _summary(res: Any) -> list[str]:
@@ -157,7 +155,7 @@ def _summary(res: Any) -> list[str]:
     pandas: the sweep's process never imports it), then :func:`_stability_lines`."""
     if res.kind != "stability":
         return []
-    ok = _ok_rows(res)
+    ok, _ = _outcomes(res)
     if not ok:
         return []
     kmax = max(int(r["k"]) for r in ok)
@@ -193,7 +191,7 @@ def _stability_lines(res: Any) -> list[str]:
         )
     crossing = {(c["mode"], int(c["k"])) for c in crossings}
     modes: dict[tuple[str, int], bool] = {}  # (mode, k) -> unstable at every point
-    for r in _ok_rows(res):
+    for r in _outcomes(res)[0]:
         key = (r["mode"], int(r["k"]))
         modes[key] = modes.get(key, True) and bool(r["unstable"])
     for (mode, k), unstable in sorted(modes.items()):
@@ -253,7 +251,7 @@ def _sweep(args: argparse.Namespace, helper: FigureProcess | None) -> int:
         )
         return 128 + signum
     wall = time.perf_counter() - t0
-    failures = _failed_rows(res)
+    _, failures = _outcomes(res)
     failed = len(failures)
     n = len(res.records)
     figure = None
