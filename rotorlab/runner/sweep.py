@@ -22,7 +22,7 @@ from typing import Any
 
 from rotorlab import results as _results
 from rotorlab._checks import check_int
-from rotorlab._folder import PLAN, FolderLock, defer_or_run
+from rotorlab._folder import PLAN, FolderLock, critical, defer_or_run
 from rotorlab._threads import with_limited_blas
 from rotorlab.errors import ClusterError, FolderError, InputError, SweepDataError
 from rotorlab.runner.cluster import _DaskPool, _scheduler_address
@@ -220,10 +220,13 @@ def _execute(
     mode, n_workers = _executor(workers, scheduler, len(todo), complete)
     prov = _Provenance(cf, command)
     pool = None
-    if mode == "processes":
-        pool = _local_pool(n_workers, lock.fd if lock is not None else None, todo)
     try:
-        if pool is not None:
+        if mode == "processes":
+            # a signal while the workers are forked is raised once `pool` holds them, so
+            # that they are ended (else a held worker, never let go, kept the sweep's exit
+            # waiting for it: a SIGINT just after the fork hung `rotorlab sweep`)
+            with critical():
+                pool = _local_pool(n_workers, lock.fd if lock is not None else None, todo)
             prov.start(then=pool.go)  # after the fork; a held worker goes when it is made
         return _run_points(
             cf, todo, mode, n_workers, pool, scheduler, out_path, done, complete, points,

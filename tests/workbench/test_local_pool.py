@@ -72,6 +72,30 @@ def test_the_workers_end_when_the_sweep_fails_after_they_started(tmp_path, case_
     assert mp.active_children() == []
 
 
+def test_a_signal_while_the_workers_are_forked_ends_them(tmp_path, case_file, monkeypatch):
+    """SIGINT just after the fork, before the sweep holds the pool (here: as
+    _LocalPool.__init__ unfreezes the objects it froze for the fork): the sweep raises
+    SweepInterrupted and ends its workers, the held one included (it used to wait for its
+    gate for ever, and the sweep's exit for it: a hung ``rotorlab sweep``, seen once in
+    test_faults_process's SIGINT-at-the-fork case)."""
+    import gc
+    import os
+    import signal
+
+    real = gc.unfreeze
+
+    def unfreeze() -> None:
+        os.kill(os.getpid(), signal.SIGINT)  # handled at the next bytecode of this thread
+        real()
+
+    monkeypatch.setattr(local.gc, "unfreeze", unfreeze)
+    monkeypatch.setattr(local, "available_cpus", lambda: 2)
+    monkeypatch.setattr(sweep, "available_cpus", lambda: 2)  # one worker held
+    with pytest.raises(sweep.SweepInterrupted):
+        run_sweep(case_file, {"mu": MUS}, out=tmp_path / "s", workers=2, progress=False)
+    assert mp.active_children() == []
+
+
 def test_a_held_worker_takes_no_point_before_it_may_go(case_file):
     """With one worker held (the sweep's own work still running), every point is computed
     by the other; once released (or stopped) the pool ends without waiting for go()."""
