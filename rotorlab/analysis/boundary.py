@@ -194,7 +194,8 @@ def sign_changes(values: Any, zetas: Any) -> list[tuple[float, float, float, flo
     out = []
     for i in range(v.size - 1):
         a, b = z[i], z[i + 1]
-        if not (np.isfinite(a) and np.isfinite(b)) or a * b > 0:
+        # the signs, not the product: two tiny real parts of one sign multiply to 0.0
+        if not (np.isfinite(a) and np.isfinite(b)) or np.sign(a) * np.sign(b) > 0:
             continue
         if a == 0.0 and (i > 0 or b == 0.0):
             continue  # reported by the bracket that ends at this zero

@@ -176,3 +176,19 @@ def test_lag_frequency_sweep_rebuilds_the_blade():
     assert got.real == pytest.approx(ref.real, rel=1e-9)
     assert got.imag == pytest.approx(ref.imag, rel=1e-9)
     assert sw.results[0].model.modal_frequencies[2] == pytest.approx(0.732, rel=1e-9)
+
+
+def test_tiny_real_parts_of_one_sign_are_no_crossing():
+    """Two real parts of one sign whose product underflows (1e-200 * 1e-200 == 0.0) were
+    taken for a zero crossing, whose linear estimate then divided by zero.  The brackets
+    are decided by the signs: none here, and a true change of sign among tiny values, or
+    an exact zero, is still found."""
+    from rotorlab.analysis.boundary import sign_changes
+
+    x = [0.0, 0.1, 0.2, 0.3]
+    assert sign_changes(x, [1e-200, 2e-200, 3e-200, 1.0]) == []
+    assert sign_changes(x, [-1e-200, -2e-200, -3e-200, -1.0]) == []
+    assert sign_changes(x, [1e-200, -1e-200, -2e-200, -1.0]) == [
+        (0.0, 0.1, 1e-200, -1e-200, "stabilising")
+    ]
+    assert sign_changes(x, [-1.0, 0.0, 1.0, 2.0]) == [(0.0, 0.1, -1.0, 0.0, "destabilising")]

@@ -48,11 +48,9 @@ _PARAMETER = {
 def _row(kind: str) -> st.SearchStrategy:
     cols = {c: _CELL[t] for c, (t, _) in ROWS[kind].items()}
     if kind == "stability":  # a real part decides `unstable`: no NaN there
-        # (no real part below 1e-100: two of them multiply to 0.0 in sign_changes, a
-        # bracket whose estimate divides by zero -- in pandas' version alike)
-        cols["real"] = st.floats(-1.0, 1.0).filter(lambda v: abs(v) > 1e-100) | st.sampled_from(
-            [0.0, -0.0]
-        )
+        # (tiny real parts included: 1e-200 * 1e-200 underflowed to 0.0 in sign_changes,
+        # which took it for a zero crossing, fixed by comparing signs)
+        cols["real"] = st.floats(-1.0, 1.0) | st.sampled_from([0.0, -0.0, 1e-200, -1e-200])
         cols["mode"] = st.sampled_from(["flap 1", "lag 1", 'lag "2", x'])
         cols["k"] = st.integers(0, 2)
     return st.fixed_dictionaries(cols)
