@@ -23,10 +23,12 @@ Rows:
 * the README's main job ``rotorlab sweep --out DIR`` (9 points, table and figure) wall time
   including start-up (target < 3 s on an idle machine);
 * ``rotorlab sweep --mu 0:0.4:0.02 --no-plot`` with 1 and 2 workers, run in turn
-  (1, 2, 1, 2, ...): the medians of the sweep times the command reports (0.1 s
+  (1, 2, 1, 2, ...): the medians of the sweep times the command reports (0.01 s
   resolution), of the same sweep through ``run_sweep`` in a fresh process (ms; what the
   command times) and of the whole command's wall time, and their ratios (target >= 1.7
-  on 2 idle cores);
+  on 2 idle cores); and the same ``run_sweep`` on the 4x finer grid (81 points,
+  mu = 0:0.4:0.005), where the sweep's fixed serial work (warm start, fork, table) is a
+  smaller share;
 * with ``--dask-map``: a 1000-point two-parameter map (mu = 0:0.39:0.01 x C_W =
   0.004:0.0064:0.0001, k = 0, 1, 2) on a ``distributed.LocalCluster`` of 1 and 2 worker
   processes (one thread each; the workers warmed by a 2-point sweep first): points per
@@ -102,7 +104,8 @@ def cpu(who):
     return ru.ru_utime + ru.ru_stime
 c0, k0 = cpu(resource.RUSAGE_SELF), cpu(resource.RUSAGE_CHILDREN)
 t = time.perf_counter()
-run_sweep(cf, {"mu": "0:0.4:0.02"}, out=sys.argv[1], workers=int(sys.argv[2]),
+grid = sys.argv[3] if len(sys.argv) > 3 else "0:0.4:0.02"
+run_sweep(cf, {"mu": grid}, out=sys.argv[1], workers=int(sys.argv[2]),
           overwrite=True, progress=False)
 wall = time.perf_counter() - t
 # the sweep's process and its (ended, waited-for) workers: CPU seconds, user + system
@@ -161,6 +164,20 @@ def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[st
         )
     rows["2 workers / 1 worker speed-up, whole command"] = float(
         np.median(whole[1]) / np.median(whole[2])
+    )
+    # the 4x finer grid: the fixed serial part of a sweep (~0.1 s) a quarter of the share
+    fine: dict[int, list[float]] = {1: [], 2: []}
+    for _ in range(max(1, min(repeat, 3))):
+        for w in (1, 2):
+            cmd = [sys.executable, "-c", _RUN_SWEEP, f"{tmp}/f{w}", str(w), "0:0.4:0.005"]
+            proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
+            fine[w].append(float(proc.stdout.split()[-3]))
+    for w in (1, 2):
+        rows[f"81-point run_sweep in a fresh process, {w} worker(s) [s]"] = float(
+            np.median(fine[w])
+        )
+    rows["2 workers / 1 worker speed-up, 81-point run_sweep (median of pairs)"] = float(
+        np.median(np.array(fine[1]) / np.array(fine[2]))
     )
     return rows
 
