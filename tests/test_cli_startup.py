@@ -6,6 +6,7 @@ read from the modules' sources), and the text is the one the modules' docstrings
 from __future__ import annotations
 
 import importlib
+import os
 import signal
 import subprocess
 import sys
@@ -84,3 +85,28 @@ def test_ctrl_c_ends_the_command_in_one_line():
     _out, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
     assert err.strip() == "rotorlab: interrupted (stability)", err
+
+
+def test_ctrl_c_inside_an_exec_string_still_ends_with_130(tmp_path):
+    """The rare failure of the test above (status -2 after the one line, seen once under
+    load): under ``python -m``, CPython ends the process by SIGINT when a KeyboardInterrupt
+    was raised inside an exec'd or eval'd string (e.g. a namedtuple made while numpy
+    imports), even though the command handled it.  Made deterministic here: the command's
+    body raises the interrupt from ``exec``; the status must still be 130."""
+    probe = tmp_path / "probe_ctrl_c.py"
+    probe.write_text(
+        "import sys\n"
+        "import rotorlab.cli.main as m\n"
+        "def body(argv, console=False):\n"
+        "    exec('raise KeyboardInterrupt')\n"
+        "m._main = body\n"
+        "sys.argv = ['rotorlab', 'stability']\n"
+        "sys.exit(m.main())\n"
+    )
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), *sys.path]))
+    proc = subprocess.run(
+        [sys.executable, "-m", "probe_ctrl_c"], cwd=tmp_path, env=env,
+        capture_output=True, text=True, timeout=60,
+    )  # fmt: skip
+    assert proc.returncode == 130, (proc.returncode, proc.stderr)
+    assert proc.stderr.strip() == "rotorlab: interrupted (stability)", proc.stderr

@@ -136,6 +136,16 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(
                 f"rotorlab: interrupted ({_command(sys.argv[1:]) or 'start-up'})", file=sys.stderr
             )
+            if getattr(sys.modules.get("__main__"), "__spec__", None) is not None:
+                # run as `python -m rotorlab.cli.main`: CPython ends such a process by SIGINT
+                # (status -2, not 130) whenever the interrupt was raised inside an exec'd or
+                # eval'd string -- a namedtuple or dataclass being made while a module
+                # imports -- though it was handled here (its "unhandled KeyboardInterrupt"
+                # flag is set by the string's code and never cleared); so the status is
+                # given to the operating system now, the output flushed first
+                sys.stdout.flush()
+                sys.stderr.flush()
+                os._exit(130)
             return 130
         # the process ends next: the interpreter's final garbage collections would walk
         # every object the command made (~0.1-0.3 s after a sweep and its figure); frozen
