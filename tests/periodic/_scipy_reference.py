@@ -50,6 +50,16 @@ def scipy_multipliers(system: LinearPeriodicSystem, **kw) -> np.ndarray:
     return np.linalg.eigvals(scipy_monodromy(system, **kw))
 
 
+def scipy_floquet(system: LinearPeriodicSystem, **kw) -> tuple[np.ndarray, np.ndarray]:
+    """The multipliers of :func:`scipy_monodromy` and their condition numbers
+    ``kappa_i = 1 / |y_i^H x_i|`` (unit left and right eigenvectors; Wilkinson): a change
+    ``dPhi`` of the monodromy moves multiplier ``i`` by up to ``kappa_i ||dPhi||``."""
+    import scipy.linalg
+
+    w, vl, vr = scipy.linalg.eig(scipy_monodromy(system, **kw), left=True, right=True)
+    return w, 1.0 / np.abs(np.sum(vl.conj() * vr, axis=0))
+
+
 def scipy_trajectory(
     system: LinearPeriodicSystem,
     q0: np.ndarray,
@@ -97,7 +107,14 @@ def exponent_error(mu: np.ndarray, mu_ref: np.ndarray, period: float) -> float:
     return float(np.max(np.abs(np.log(np.asarray(mu)[p] / mu_ref)))) / period
 
 
-def scaled_multiplier_error(mu: np.ndarray, mu_ref: np.ndarray, period: float) -> float:
+#: Condition number above which a multiplier is compared through its cluster's mean
+#: (:func:`scaled_multiplier_error` with ``kappa``): the O(1) test systems have 1-5.
+ILL_CONDITIONED = 100.0
+
+
+def scaled_multiplier_error(
+    mu: np.ndarray, mu_ref: np.ndarray, period: float, kappa: np.ndarray | None = None
+) -> float:
     """``max |mu - mu_ref| / (T max |mu_ref|)`` after matching.
 
     Equal to the exponent error for the dominant multiplier, and the well-conditioned
@@ -105,7 +122,12 @@ def scaled_multiplier_error(mu: np.ndarray, mu_ref: np.ndarray, period: float) -
     cluster's mean, see below): eigenvalues of a computed monodromy carry absolute errors of
     order ``eps ||Phi||`` (backward stability), so a strongly damped multiplier far below
     the spectral radius has an exponent that no method, the reference included, resolves
-    to the same relative accuracy.
+    to the same relative accuracy.  With the reference's condition numbers ``kappa``
+    (:func:`scipy_floquet`), a multiplier with ``kappa > ILL_CONDITIONED`` is compared
+    through the mean of it and its nearest neighbour: two multipliers about to collide
+    (a Mathieu equation at the edge of an instability tongue: -0.9933 and -1.0067, kappa
+    835) each move by up to kappa times a method's monodromy error, their mean by at most
+    that error.
     """
     from rotorlab.periodic import match_multipliers
 
@@ -127,6 +149,13 @@ def scaled_multiplier_error(mu: np.ndarray, mu_ref: np.ndarray, period: float) -
         err = max(
             abs(np.mean(got_sorted[c]) - np.mean(ref_sorted[c])) / (period * rho) for c in clusters
         )
+    elif kappa is not None and mu_ref.size > 1 and np.max(kappa) > ILL_CONDITIONED:
+        got = np.asarray(mu)[p]  # matched to the reference
+        pairs = [
+            sorted((i, int(np.argmin(gap[i])))) if kappa[i] > ILL_CONDITIONED else [i]
+            for i in range(mu_ref.size)
+        ]
+        err = max(abs(np.mean(got[c]) - np.mean(mu_ref[c])) / (period * rho) for c in pairs)
     return err
 
 

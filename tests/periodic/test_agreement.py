@@ -20,6 +20,7 @@ from rotorlab.periodic import get_solver, match_multipliers
 from tests.periodic._scipy_reference import (
     exponent_error,
     scaled_multiplier_error,
+    scipy_floquet,
     scipy_multipliers,
 )
 from tests.periodic.conftest_solvers import ACCURATE, BUILTIN, TOL
@@ -33,10 +34,10 @@ HSET = settings(max_examples=15, deadline=None, suppress_health_check=[HealthChe
 
 
 def _check_all(system):
-    mu_ref = scipy_multipliers(system)
+    mu_ref, kappa = scipy_floquet(system)
     for name in BUILTIN:
         fl = get_solver(name, **ACCURATE[name]).floquet(system)
-        err = scaled_multiplier_error(fl.multipliers, mu_ref, system.period)
+        err = scaled_multiplier_error(fl.multipliers, mu_ref, system.period, kappa)
         assert err < TOL[name], (name, system, err)
 
 
@@ -51,6 +52,10 @@ def test_random_periodic_systems_agree_with_scipy(system):
 
 @HSET
 @given(damped_mathieu_systems())
+# found by the CI seed of bb42284: two multipliers about to collide at -1 (-0.9933,
+# -1.0067; condition number 835): the transition matrix's 9.2e-6 in each of them is its
+# 6e-8 error in their mean (the monodromy's 3.9e-7) amplified; compared by the mean
+@example(ex.damped_mathieu(0.0, 0.4540257597339802, 0.0))
 def test_damped_mathieu_agrees_with_scipy(system):
     _check_all(system)
 
