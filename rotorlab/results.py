@@ -510,7 +510,7 @@ def save(res: Results, directory: str | Path) -> tuple[Path, Path]:
         raise os_failure(f"cannot create the results folder {str(d)!r}", d, exc) from None
     csv_path, json_path = d / SIDE_FILES[0], d / SIDE_FILES[1]
     write_atomic(csv_path, _table_text(res))
-    failed = [
+    failures = [
         {"index": r["index"], "values": r["values"], "error": r.get("error", "")}
         for r in res.records
         if r.get("status") != "ok"
@@ -525,7 +525,7 @@ def save(res: Results, directory: str | Path) -> tuple[Path, Path]:
             **_ERROR,
         },
         "points": len(res.records),
-        "failed": failed,
+        "failed": failures,
         "crossings": _crossings_json(res),
         "provenance": res.provenance,
     }
@@ -546,9 +546,10 @@ def _json_value(v: Any) -> Any:
         return None
     if isinstance(v, bool | str):
         return v
-    if column_kind([v]) == "int":
+    kind = column_kind([v])
+    if kind == "int":
         return int(v)
-    return json_number(v) if column_kind([v]) == "float" else v
+    return json_number(v) if kind == "float" else v
 
 
 _RESUME = "'rotorlab sweep --out {d} --resume' rewrites the table and sidecar from the point files"

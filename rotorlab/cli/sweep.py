@@ -169,15 +169,16 @@ def _summary(res: Any) -> list[str]:
         r = top[point]
         vals = " ".join(f"{v:10.4g}" for v in point)
         lines.append(f"{vals} {r['mode']:<10} {r['real']:+11.6f} {r['imag']:9.5f}")
-    return lines + _stability_lines(res)
+    return lines + _stability_lines(res, ok)
 
 
-def _stability_lines(res: Any) -> list[str]:
+def _stability_lines(res: Any, ok: list[dict[str, Any]]) -> list[str]:
     """Which modes cross zero and where (the table's sign changes along the first
     parameter, results.Results.crossing_rows), and the modes unstable without a crossing.
     The estimate is the straight line's zero between the two points, which a curved
     real part can put far off (the soft in-plane lag 2 at k = 2 on the 0.05 grid: 0.0068,
-    where ``Results.refine_crossings`` finds 0.0166), so it is called linear."""
+    where ``Results.refine_crossings`` finds 0.0166), so it is called linear.  ``ok``: the
+    rows of the points that succeeded (:func:`_outcomes`)."""
     x = res.parameters[0]
     crossings = res.crossing_rows
     lines = []
@@ -191,7 +192,7 @@ def _stability_lines(res: Any) -> list[str]:
         )
     crossing = {(c["mode"], int(c["k"])) for c in crossings}
     modes: dict[tuple[str, int], bool] = {}  # (mode, k) -> unstable at every point
-    for r in _outcomes(res)[0]:
+    for r in ok:
         key = (r["mode"], int(r["k"]))
         modes[key] = modes.get(key, True) and bool(r["unstable"])
     for (mode, k), unstable in sorted(modes.items()):
