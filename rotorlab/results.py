@@ -80,6 +80,15 @@ _CSV_TYPES: dict[str, dict[str, str]] = {
 }
 
 
+def _known_kind(kind: Any) -> None:
+    """Refuse a table kind that is not one of :data:`COLUMNS`."""
+    if not isinstance(kind, str) or kind not in COLUMNS:
+        raise InputError(
+            f"kind: got {kind!r}; expected one of {', '.join(map(repr, COLUMNS))}",
+            parameter="kind",
+        )
+
+
 def _pandas() -> Any:
     """The pandas module, imported on first use."""
     import pandas  # start-up: pandas (~0.35 s) only where a table is built or read
@@ -111,7 +120,7 @@ class Results:
         The folder it was saved to or loaded from.
     """
 
-    kind: str
+    kind: str = attrs.field(validator=lambda _results, _field, kind: _known_kind(kind))
     parameters: list[str]
     provenance: dict[str, Any]
     records: list[dict[str, Any]] = attrs.field(factory=list)
@@ -200,6 +209,7 @@ def table_rows(
     rows with its parameter values in front and ``error`` None; a failed point one row of
     its parameter values and its ``error``.  A stability row also says whether its real
     part is positive (``unstable``)."""
+    _known_kind(kind)
     rows = []
     for rec in records:
         values = {p: rec["values"].get(p) for p in parameters}

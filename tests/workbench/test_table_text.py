@@ -199,3 +199,15 @@ def test_the_summary_lines_are_the_tables(tmp_path):
         unstable - {(c["mode"], int(c["k"])) for _, c in res.crossings.iterrows()}
     )
     assert np.isfinite([c["estimate"] for c in res.crossing_rows]).all()
+
+
+@pytest.mark.parametrize("kind", ["bogus", 3, float("nan")])
+def test_an_unknown_table_kind_is_a_named_error(kind):
+    """A table kind outside ``results.COLUMNS`` is refused by name (it was a KeyError of
+    the column table, or, for a given table, accepted)."""
+    from rotorlab.errors import InputError
+
+    with pytest.raises(InputError, match="kind: got"):
+        results.table_rows([], kind, ["mu"])
+    with pytest.raises(InputError, match="expected one of 'stability'"):
+        results.Results(kind=kind, parameters=["mu"], provenance={})
