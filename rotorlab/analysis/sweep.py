@@ -206,6 +206,11 @@ def _apply_tracking(results: list[Any]) -> list[Any]:
             if r is None or k not in r.stability or not m:
                 continue
             st = r.stability[k]
-            renamed = tuple(attrs.evolve(e, mode=m.get(e.mode, e.mode)) for e in st.exponents)
-            r.stability[k] = attrs.evolve(st, exponents=renamed)
+            # only the exponents whose label changes are rebuilt (most keep theirs)
+            renamed = tuple(
+                e if m.get(e.mode, e.mode) == e.mode else attrs.evolve(e, mode=m[e.mode])
+                for e in st.exponents
+            )
+            if any(a is not b for a, b in zip(renamed, st.exponents, strict=True)):
+                r.stability[k] = attrs.evolve(st, exponents=renamed)
     return out
