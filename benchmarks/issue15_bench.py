@@ -29,6 +29,9 @@ Rows:
   on 2 idle cores); and the same ``run_sweep`` on the 4x finer grid (81 points,
   mu = 0:0.4:0.005), where the sweep's fixed serial work (warm start, fork, table) is a
   smaller share;
+* beside them, what the machine gives two processes that share nothing: the warm 21-point
+  API sweep (three times) alone and in two processes at once, in turn, and the ceiling
+  ``2 x alone / pair`` that this sets on any 2-worker speed-up;
 * with ``--dask-map``: a 1000-point two-parameter map (mu = 0:0.39:0.01 x C_W =
   0.004:0.0064:0.0001, k = 0, 1, 2) on a ``distributed.LocalCluster`` of 1 and 2 worker
   processes (one thread each; the workers warmed by a 2-point sweep first): points per
@@ -111,6 +114,51 @@ wall = time.perf_counter() - t
 # the sweep's process and its (ended, waited-for) workers: CPU seconds, user + system
 print(wall, cpu(resource.RUSAGE_SELF) - c0, cpu(resource.RUSAGE_CHILDREN) - k0)
 """
+
+
+_PAIR = """
+import sys, time
+import numpy as np
+from rotorlab.analysis import Analysis
+from rotorlab.cases import get_case
+an = Analysis(get_case("soft-inplane"), k=(0, 1, 2))
+mus = np.round(np.linspace(0.0, 0.4, 21), 4)
+an.sweep("mu", mus)  # warm: the modes, the tensors, the lazy imports
+go = float(sys.argv[1])
+while time.time() < go:  # both copies of a pair start their clocks together
+    time.sleep(0.001)
+t = time.perf_counter()
+for _ in range(3):
+    an.sweep("mu", mus)
+print(time.perf_counter() - t)
+"""
+
+
+def pair_rows(env: dict[str, str], repeat: int) -> dict[str, float]:
+    """What the machine itself gives two processes: the warm 21-point API sweep (three
+    times) in one process alone, and in two processes started together, in turn.  Nothing
+    is shared between the two copies (no fork, no parent, no files), so their slowdown is
+    the machine's (two vCPUs sharing a host's cache, memory and cores); ``2 x alone / pair``
+    bounds any 2-worker speed-up before a sweep's own serial work."""
+    alone: list[float] = []
+    pair: list[float] = []
+
+    def start(go: float) -> subprocess.Popen:
+        cmd = [sys.executable, "-c", _PAIR, repr(go)]
+        return subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=env)
+
+    for _ in range(max(1, min(repeat, 3))):
+        for copies, out in ((1, alone), (2, pair)):
+            go = time.time() + 4.0  # after the imports and the warm-up sweep
+            procs = [start(go) for _ in range(copies)]
+            walls = [float(p.communicate()[0].split()[-1]) for p in procs]
+            out.append(float(np.mean(walls)))
+    a, b = float(np.median(alone)), float(np.median(pair))
+    return {
+        "warm 21-point API sweep x 3, one process alone [s wall]": a,
+        "the same, two processes at once: each [s wall]": b,
+        "2-worker ceiling set by the machine (2 x alone / pair)": 2.0 * a / b,
+    }
 
 
 def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[str, float]:
@@ -368,6 +416,7 @@ def scaling_rows(args: argparse.Namespace) -> tuple[dict[str, float], dict[str, 
         env.pop(var, None)  # the command limits its own threads (issue 15 item 2)
     with tempfile.TemporaryDirectory() as tmp:
         rows = worker_rows(exe, env, tmp, args.repeat)
+        rows.update(pair_rows(env, args.repeat))
         if args.dask_map:
             rows.update(dask_map_rows(tmp))
     targets: dict[str, tuple] = {"2 workers / 1 worker speed-up": (">=", 1.7)}
