@@ -30,6 +30,7 @@ import difflib
 import functools
 import importlib
 import importlib.metadata
+import sys
 import warnings
 from collections.abc import Callable
 from importlib.metadata import EntryPoint, EntryPoints
@@ -98,7 +99,13 @@ class Registry(Generic[T]):
     def interface(self) -> type[T]:
         """The abstract base class plugins must subclass."""
         module, _, name = self._interface_path.partition(":")
-        return getattr(importlib.import_module(module), name)
+        # speed: every check of a part asks for its interface (a parsed case file ~80
+        # times); once imported, the module is read from sys.modules (import_module's
+        # lookup costs ~1 us more). A module still being imported goes through the import.
+        mod = sys.modules.get(module)
+        if mod is None or getattr(getattr(mod, "__spec__", None), "_initializing", False):
+            mod = importlib.import_module(module)
+        return getattr(mod, name)
 
     def _discover(self) -> dict[str, EntryPoint]:
         if self._entry_points is None:

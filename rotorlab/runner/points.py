@@ -116,9 +116,22 @@ def _modal_vectors(st: Any) -> dict[str, Any]:
     V = vectors[:, [e.index for e in upper]]
     return {
         "labels": [e.mode for e in upper],
-        "re": [[float(f"{x:.9g}") for x in col] for col in V.real.T],
-        "im": [[float(f"{x:.9g}") for x in col] for col in V.imag.T],
+        "re": _nine_digits(V.real.T),
+        "im": _nine_digits(V.imag.T),
     }
+
+
+def _nine_digits(rows: np.ndarray) -> list[list[float]]:
+    """Each row of a 2-d array as a list of its numbers rounded to 9 significant digits,
+    ``float(f"{x:.9g}")`` of each (what a point file records of an eigenvector).
+
+    Speed: the numbers are formatted by one ``str.format`` call and read back by
+    ``map(float, ...)`` rather than by one f-string and one ``float`` per component (the
+    same text and so the same numbers, twice as fast: a point records ~430 of them)."""
+    flat = rows.ravel().tolist()
+    values = list(map(float, ("{:.9g} " * len(flat)).format(*flat).split()))
+    n = rows.shape[1]
+    return [values[i : i + n] for i in range(0, len(values), n)] if n else [[] for _ in rows]
 
 
 def _response(cf: Any) -> tuple[list[dict], dict]:
