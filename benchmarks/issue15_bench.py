@@ -58,6 +58,7 @@ import sys  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
 import tracemalloc  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
@@ -161,6 +162,13 @@ def pair_rows(env: dict[str, str], repeat: int) -> dict[str, float]:
     }
 
 
+def _mean_point_seconds(folder: Path) -> float:
+    """The mean of the points' own ``elapsed`` (s) in a sweep folder's point files: the
+    time of a point inside its worker, without the sweep's fixed work."""
+    times = [json.loads(f.read_text())["elapsed"] for f in (folder / "points").glob("*.json")]
+    return float(np.mean(times))
+
+
 def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[str, float]:
     """The 21-point sweep with 1 and 2 local workers, in turn: medians and ratios; and the
     CPU accounting of the ``run_sweep`` runs (the sweep's process and its workers), with
@@ -173,6 +181,7 @@ def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[st
     own: dict[int, list[float]] = {1: [], 2: []}
     kids: dict[int, list[float]] = {1: [], 2: []}
     whole: dict[int, list[float]] = {1: [], 2: []}
+    point: dict[int, list[float]] = {1: [], 2: []}
     for _ in range(repeat):
         for w in (1, 2):
             cmd = [exe, *_SWEEP_21, "--workers", str(w), "--out", f"{tmp}/w{w}", "--overwrite"]
@@ -184,6 +193,7 @@ def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[st
             proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
             wall, parent, children = (float(x) for x in proc.stdout.split()[-3:])
             api[w].append(wall)
+            point[w].append(_mean_point_seconds(Path(f"{tmp}/a{w}")))
             own[w].append(parent)
             kids[w].append(children)
     rows = {}
@@ -201,6 +211,13 @@ def worker_rows(exe: str, env: dict[str, str], tmp: str, repeat: int) -> dict[st
         rows[f"21-point run_sweep, {w} worker(s): CPU of its workers [s]"] = float(
             np.median(kids[w])
         )
+    for w in (1, 2):
+        rows[f"21-point run_sweep, {w} worker(s): a point's own time, mean [ms]"] = 1e3 * float(
+            np.median(point[w])
+        )
+    rows["2-worker ceiling set by a point's own time (2 x 1-worker / 2-worker)"] = float(
+        2.0 * np.median(point[1]) / np.median(point[2])
+    )
     one = np.array(own[1]) + np.array(kids[1])
     bound = np.maximum((np.array(own[2]) + np.array(kids[2])) / 2.0, np.array(own[2]))
     rows["2 workers / 1 worker speed-up bounded by the CPU (idle 2 cores; median)"] = float(
