@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import weakref
 from collections.abc import Callable
 from typing import Any
 
@@ -361,18 +362,38 @@ def _class(obj: Any) -> type:
     return obj if isinstance(obj, type) else type(obj)
 
 
+#: option_fields' answer by class, with the attrs fields (``cls.__attrs_attrs__``, an
+#: immutable tuple) it was read from: the answer holds while the class has those fields
+_OPTION_FIELDS: weakref.WeakKeyDictionary[type, tuple[Any, dict[str, attrs.Attribute]]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
 def option_fields(obj: Any) -> dict[str, attrs.Attribute]:
     """The option fields of an attrs part class or instance: name -> field (init fields,
     not private, not declared ``is_option=False``).  ``{}`` for a class that is not attrs."""
     cls = _class(obj)
     if not attrs.has(cls):
         return {}
+    fields = attrs.fields(cls)
+    # speed: a parsed case file asks ~17 times for the options of a few part classes;
+    # the answer is kept per class and used again while the class has the same fields
+    try:
+        known = _OPTION_FIELDS.get(cls)
+    except TypeError:  # not weakly referenceable
+        known = None
+    if known is not None and known[0] is fields:
+        return dict(known[1])
     out = {}
-    for f in attrs.fields(cls):
+    for f in fields:
         if not f.init or f.name.startswith("_") or not spec_of(f).option:
             continue
         out[f.alias or f.name] = f
-    return out
+    try:
+        _OPTION_FIELDS[cls] = (fields, out)
+    except TypeError:
+        pass
+    return dict(out)
 
 
 def option_values(obj: Any) -> dict[str, Any]:

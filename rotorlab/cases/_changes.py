@@ -11,7 +11,6 @@ are retargeted, the part whose options are carried) are read from the data by
 
 from __future__ import annotations
 
-import copy
 from typing import Any
 
 import attrs
@@ -20,7 +19,7 @@ from rotorlab._fields import option_defaults, option_values
 from rotorlab.cases._reading import _part, _registered, read
 from rotorlab.cases._schema import FIXED_SECTIONS, PART_SECTIONS, SCALE_KEYS, STIFFNESSES
 from rotorlab.cases._sweeps import FREQUENCY_PARAMETERS, _section, flat_path
-from rotorlab.cases._values import CaseFileError, _plain, _show
+from rotorlab.cases._values import CaseFileError, _plain, _show, copy_data
 from rotorlab.cases._writing import blade_data
 from rotorlab.periodic import DEFAULT_SOLVER
 from rotorlab.registry import carry_part, get_registry
@@ -51,7 +50,7 @@ def with_values(data: dict, values: dict[str, Any]) -> dict:
     (``aerodynamics.model``, ``trim.procedure``, ``trim.inflow``, ``trim.solver``,
     ``solver.name``, ``model.name``) replaces the part by the carry-options rule.
     """
-    out = copy.deepcopy(data)
+    out = copy_data(data)
     for name, value in values.items():
         section, key = flat_path(out, name)
         sec = out.setdefault(section, {})

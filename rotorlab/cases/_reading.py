@@ -9,7 +9,6 @@ section builds (:mod:`rotorlab.cases._schema`).
 
 from __future__ import annotations
 
-import copy
 import difflib
 import functools
 import re
@@ -48,6 +47,7 @@ from rotorlab.cases._values import (
     _Scales,
     _show,
     _value,
+    copy_data,
 )
 from rotorlab.errors import InputError, PluginError
 from rotorlab.parameters import FlightCondition, ModalDamping, RotorCase, RotorParameters
@@ -96,7 +96,7 @@ def read(data: Any, *, source: str = "<string>", base_dir: str | None = None) ->
         given = data.get(section, {})
         values[section] = _read(section, given, FIXED_SECTIONS[section](), source)
         # the data keeps what the file gave (units and all), so a dump is the same file
-        out[section] = copy.deepcopy(given)
+        out[section] = copy_data(given)
     case = _build_case(name, blade, aero, values, source)
     rotor_parts = {}
     for section in ROTOR_SECTIONS:
@@ -149,7 +149,7 @@ def _resolve_base(data: dict, source: str) -> dict:
         raise _fail(
             "base", f"unknown shipped case {base!r}{hint} Shipped: {', '.join(available())}"
         )
-    merged = copy.deepcopy(read_named(base)["data"])
+    merged = copy_data(read_named(base)["data"])
     for key, value in data.items():
         if key == "base":
             continue
@@ -158,11 +158,11 @@ def _resolve_base(data: dict, source: str) -> dict:
                 key == "sweep" and any(k != "kind" for k in value)
             ):
                 # another kind of blade, another grid: replace the section whole
-                merged[key] = copy.deepcopy(value)
+                merged[key] = copy_data(value)
             else:
-                merged[key].update(copy.deepcopy(value))
+                merged[key].update(copy_data(value))
         else:
-            merged[key] = copy.deepcopy(value)
+            merged[key] = copy_data(value)
     merged.setdefault("description", f"based on {base}")
     return merged
 
@@ -202,7 +202,7 @@ def _read(
         elif spec.default is _MISSING:
             raise _fail(path, f"missing; expected {_expected(spec)}", source)
         elif defaults:
-            vals[key] = copy.deepcopy(spec.default)
+            vals[key] = copy_data(spec.default)
     return vals
 
 
@@ -278,7 +278,7 @@ def _parse_blade(given: Any, source: str, base_dir: str | None, basis: int) -> t
         raise _fail(
             "blade.kind", f"got {_show(kind)}{hint} Expected one of {', '.join(known)}", source
         )
-    data = copy.deepcopy(given)
+    data = copy_data(given)
     rest = {k: v for k, v in given.items() if k != "kind"}
     if kind not in BLADE_FORMS:
         return _part("blade", "rotorlab.blades", kind, rest, source, "blade.kind"), data
@@ -345,7 +345,7 @@ def _parse_aero(given: dict, source: str) -> tuple[Any, dict]:
     model = given.get(key, default)
     rest = {k: v for k, v in given.items() if k != key}
     aero = _part("aerodynamics", group, model, rest, source, f"aerodynamics.{key}")
-    return aero, copy.deepcopy(given)
+    return aero, copy_data(given)
 
 
 def _parse_rotor_part(section: str, given: dict, source: str) -> tuple[Any, dict]:
@@ -360,7 +360,7 @@ def _parse_rotor_part(section: str, given: dict, source: str) -> tuple[Any, dict
         )
     rest = {k: v for k, v in given.items() if k != key}
     part = _part(section, group, given[key], rest, source, f"{section}.{key}")
-    return part, copy.deepcopy(given)
+    return part, copy_data(given)
 
 
 def _build_case(name: str, blade: Any, aero: Any, values: dict, source: str) -> Any:
@@ -474,5 +474,5 @@ def _parse_settings(data: dict, source: str) -> tuple[Any, dict]:
         else:
             path = _locate("model.options", exc, model_options)
         raise _fail(path, str(exc), source) from None
-    out = {s: copy.deepcopy(data[s]) for s in FIXED_SECTIONS if s in data}
+    out = {s: copy_data(data[s]) for s in FIXED_SECTIONS if s in data}
     return settings, out

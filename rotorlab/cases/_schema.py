@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import difflib
 import functools
+import weakref
 from typing import Any
 
 import attrs
@@ -130,9 +131,33 @@ def key_of(field: attrs.Attribute) -> _Key:
     return key_from_spec(spec_of(field), _default(field))
 
 
+#: keys_of_class's answers by class and ``skip``, with the attrs fields they were read from
+_CLASS_KEYS: weakref.WeakKeyDictionary[type, dict[tuple, tuple[Any, dict[str, _Key]]]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
 def keys_of_class(cls: type, *, skip: tuple[str, ...] = ()) -> dict[str, _Key]:
     """The keys of the option fields of ``cls`` (less ``skip``)."""
-    return {n: key_of(f) for n, f in option_fields(cls).items() if n not in skip}
+    # speed: a parsed case file reads the keys of its parts ~8 times; they are kept per
+    # class while it has the same attrs fields, unless a default is made by a factory
+    # (each call then gets a new default, as key_of gives it)
+    fields = attrs.fields(cls) if attrs.has(cls) else None
+    try:
+        known = _CLASS_KEYS.get(cls, {}).get(skip)
+    except TypeError:  # a class not weakly referenceable, an unhashable skip
+        known = None
+    if known is not None and known[0] is fields:
+        return dict(known[1])
+    chosen = {n: f for n, f in option_fields(cls).items() if n not in skip}
+    keys = {n: key_of(f) for n, f in chosen.items()}
+    if not any(isinstance(f.default, attrs.Factory) for f in chosen.values()):  # type: ignore[arg-type]
+        try:
+            _CLASS_KEYS.setdefault(cls, {})[skip] = (fields, keys)
+        except TypeError:
+            pass
+        return dict(keys)
+    return keys
 
 
 # -- the sections built from the library's own classes ---------------------------------------

@@ -8,7 +8,6 @@ them (:class:`SweepSpec`, :func:`parse_sweep`).  Changing case data by these nam
 
 from __future__ import annotations
 
-import copy
 import difflib
 import itertools
 import math
@@ -39,6 +38,7 @@ from rotorlab.cases._values import (
     _q,
     _show,
     _value,
+    copy_data,
 )
 from rotorlab.errors import PluginError
 from rotorlab.registry import get_registry
@@ -301,4 +301,4 @@ def parse_sweep(given: dict, data: dict, source: str) -> tuple[SweepSpec, dict]:
         if total > MAX_SWEEP_POINTS:
             raise _fail("sweep", f"the grid has more than {MAX_SWEEP_POINTS} points", source)
         params[name] = tuple(values)
-    return SweepSpec(kind=kind, parameters=params), copy.deepcopy(given)
+    return SweepSpec(kind=kind, parameters=params), copy_data(given)

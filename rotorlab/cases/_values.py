@@ -11,6 +11,7 @@ and range of each key come from its field's declaration (:mod:`rotorlab._fields`
 
 from __future__ import annotations
 
+import copy
 import difflib
 import math
 import re
@@ -404,3 +405,38 @@ def _plain(v: Any) -> Any:
     if isinstance(v, dict):
         return {k: _plain(x) for k, x in v.items()}
     return v
+
+
+#: the types :func:`copy_data` returns as they are (immutable: ``copy.deepcopy`` does too)
+_ATOMS = frozenset({str, int, float, bool, type(None)})
+
+
+def copy_data(data: Any, memo: dict[int, Any] | None = None) -> Any:
+    """``copy.deepcopy(data)`` of case data, faster.
+
+    Speed: case data is tables (dicts), arrays (lists) and numbers or strings, copied here
+    without ``deepcopy``'s dispatch per object (a parsed point of a sweep copies its data
+    ~330 objects at a time).  The same result: a table or array met twice is copied once
+    (the ``memo``, as deepcopy's: the tables and arrays are those of ``data``, alive for
+    the whole copy), and any other object is left to ``copy.deepcopy`` with that memo (a
+    ``dict`` subclass, a datetime, a tuple, a numpy number)."""
+    cls = type(data)
+    if cls in _ATOMS:
+        return data
+    if memo is None:
+        memo = {}
+    if cls is dict or cls is list:
+        done = memo.get(id(data), _MISSING)
+        if done is not _MISSING:
+            return done
+        if cls is list:
+            out_list: list[Any] = []
+            memo[id(data)] = out_list
+            out_list.extend([copy_data(v, memo) for v in data])
+            return out_list
+        out: dict[Any, Any] = {}
+        memo[id(data)] = out
+        for k, v in data.items():
+            out[copy_data(k, memo)] = copy_data(v, memo)
+        return out
+    return copy.deepcopy(data, memo)

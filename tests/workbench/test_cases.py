@@ -215,3 +215,34 @@ def test_the_documented_full_example_loads():
     assert cf.case.damping.lag == (0.005, 0.0008)
     assert cf.case.flight.theta_0 == pytest.approx(math.radians(8.2), rel=1e-12)
     assert cf.sweep.size == 9
+
+
+def test_case_data_is_copied_as_deepcopy_copies_it():
+    """copy_data (the parse's and with_values' copy of case data) gives what
+    copy.deepcopy gives: equal data, no table or array shared with the original, a table
+    met twice copied once, and other objects deep-copied (a tuple holding a list)."""
+    import copy
+    import datetime
+
+    import numpy as np
+
+    from rotorlab.cases._values import copy_data
+
+    shared = [1.0, 2.0]
+    inner = {"x": [shared, "s"]}
+    data = {
+        "a": inner,
+        "b": inner,
+        "c": shared,
+        "t": (shared, [3]),
+        "d": datetime.date(2026, 12, 21),
+        "n": np.float64(0.5),
+        "z": [None, True, 3, -0.0, "u"],
+    }
+    got, ref = copy_data(data), copy.deepcopy(data)
+    assert got == ref and repr(got) == repr(ref)
+    assert got["a"] is got["b"] and got["a"]["x"][0] is got["c"] is got["t"][0]
+    assert got["a"] is not inner and got["c"] is not shared and got["t"][1] is not data["t"][1]
+    assert type(got["n"]) is np.float64
+    got["c"].append(9.0)
+    assert shared == [1.0, 2.0]
