@@ -285,6 +285,10 @@ def parse_sweep(given: dict, data: dict, source: str) -> tuple[SweepSpec, dict]:
         kspec = _key_spec(data, section, key)
         if name in FREQUENCY_PARAMETERS:
             kspec = blade_keys("frequencies")[key]
+        # the key of one value (a list key's element is a number): made once per parameter
+        one = None
+        if kspec is not None:
+            one = attrs.evolve(kspec, kind="number" if kspec.kind == "numbers" else kspec.kind)
         values = []
         for i, v in enumerate(_sweep_values(path, spec, source)):
             p = f"{path}[{i}]"
@@ -292,10 +296,9 @@ def parse_sweep(given: dict, data: dict, source: str) -> tuple[SweepSpec, dict]:
                 half = _Key("number", low=0.0, high=0.25, strict_low=True)
                 values.append(_check_range(p, _plain_number(p, v, half), half))
                 continue
-            if kspec is None:
+            if one is None:
                 values.append(_plain_number(p, v, _Key("number")))
                 continue
-            one = attrs.evolve(kspec, kind="number" if kspec.kind == "numbers" else kspec.kind)
             values.append(_value(p, v, one, scales if one.kind != "integer" else _NO_SCALES))
         total *= len(values)
         if total > MAX_SWEEP_POINTS:

@@ -75,17 +75,25 @@ def _stability(cf: Any) -> tuple[list[dict], dict]:
         return _rotor_stability(analysis)
     # a sweep's point: the equilibrium stops at what max(k) needs (Analysis(converge=...))
     result = analysis._run({}, analysis.converge is True)
-    rows = _exponent_rows(result.stability)
+    rows, vectors = _exponent_record(result.stability)
     extra: dict[str, Any] = {"trim": _trim_summary(result.trim)}
     if result.equilibrium is not None:
         extra["equilibrium"] = result.equilibrium.to_dict()
-    extra["modal_vectors"] = {str(k): _modal_vectors(result.stability[k]) for k in result.stability}
+    extra["modal_vectors"] = vectors
     return rows, extra
 
 
-def _exponent_rows(stability: dict[int, Any]) -> list[dict[str, Any]]:
-    """One table row per exponent of non-negative frequency, for every stability index k
-    (a blade's or a rotor's results alike: both are ExponentTables)."""
+def _exponent_record(stability: dict[int, Any]) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """The rows and the modal vectors of a point's exponents (a blade's or a rotor's
+    results alike: both are ExponentTables), from one ``upper()`` of each k."""
+    upper = {k: st.upper() for k, st in stability.items()}
+    vectors = {str(k): _modal_vectors(stability[k], upper[k]) for k in stability}
+    return _exponent_rows(upper), vectors
+
+
+def _exponent_rows(upper: dict[int, tuple[Any, ...]]) -> list[dict[str, Any]]:
+    """One table row per exponent of non-negative frequency (``upper``: k -> the
+    exponents of ``ExponentTable.upper()``), for every stability index k."""
     return [
         {
             "k": int(k),
@@ -94,24 +102,21 @@ def _exponent_rows(stability: dict[int, Any]) -> list[dict[str, Any]]:
             "imag": float(e.imag),
             "damping_ratio": float(e.damping_ratio),
         }
-        for k in sorted(stability)
-        for e in stability[k].upper()
+        for k in sorted(upper)
+        for e in upper[k]
     ]
 
 
 def _rotor_stability(analysis: Any) -> tuple[list[dict], dict]:
     """A point of a rotor case ([body] / [inflow_dynamics]): the fixed-frame exponents."""
     result = analysis.run()
-    rows = _exponent_rows(result.stability)
-    extra: dict[str, Any] = {"trim": _trim_summary(result.trim)}
-    extra["modal_vectors"] = {str(k): _modal_vectors(result.stability[k]) for k in result.stability}
-    return rows, extra
+    rows, vectors = _exponent_record(result.stability)
+    return rows, {"trim": _trim_summary(result.trim), "modal_vectors": vectors}
 
 
-def _modal_vectors(st: Any) -> dict[str, Any]:
-    """The Floquet eigenvector (at psi = 0) of each row's exponent, for MAC tracking (a
-    rotor's: its fixed-frame eigenvectors)."""
-    upper = st.upper()
+def _modal_vectors(st: Any, upper: tuple[Any, ...]) -> dict[str, Any]:
+    """The Floquet eigenvector (at psi = 0) of each row's exponent (``upper``: those of
+    ``st.upper()``), for MAC tracking (a rotor's: its fixed-frame eigenvectors)."""
     vectors = st.vectors if hasattr(st, "vectors") else st.floquet.eigenvectors
     V = vectors[:, [e.index for e in upper]]
     return {

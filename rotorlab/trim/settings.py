@@ -181,18 +181,23 @@ class TrimSettings:
         carry-options rule (:func:`rotorlab.registry.carry_part`): a part named without
         options that is the settings' part keeps its options; options alone change the
         settings' part; another part keeps every option the two share."""
+        changes = self._part_changes(
+            procedure=(procedure, procedure_options),
+            inflow=(inflow, inflow_options),
+            solver=(solver, solver_options),
+        )
+        return attrs.evolve(self, **changes) if changes else self
+
+    def _part_changes(self, **given: tuple[Any, dict[str, Any] | None]) -> dict[str, Any]:
+        """The parts :meth:`with_parts` puts in place: part -> the new part, for each part
+        given as ``(spec, options)`` with a spec or options."""
         changes: dict[str, Any] = {}
-        given = {
-            "procedure": (procedure, procedure_options),
-            "inflow": (inflow, inflow_options),
-            "solver": (solver, solver_options),
-        }
         for part, (spec, options) in given.items():
             if spec is None and not options:
                 continue
             reg = get_registry(PART_GROUPS[part])
             changes[part] = carry_part(reg, getattr(self, part), spec, options)
-        return attrs.evolve(self, **changes) if changes else self
+        return changes
 
     @classmethod
     def build(cls, base: TrimSettings | None = None, **keywords: Any) -> TrimSettings:
@@ -213,19 +218,19 @@ class TrimSettings:
         for name in ("tol", "max_iter"):
             if name in kw:
                 proc_options.setdefault(name, kw.pop(name))
-        settings = settings.with_parts(
-            procedure=kw.pop("procedure", None),
-            procedure_options=proc_options,
-            inflow=kw.pop("inflow", None),
-            inflow_options=kw.pop("inflow_options", None),
-            solver=kw.pop("solver", None),
-            solver_options=kw.pop("solver_options", None),
+        changes = settings._part_changes(
+            procedure=(kw.pop("procedure", None), proc_options),
+            inflow=(kw.pop("inflow", None), kw.pop("inflow_options", None)),
+            solver=(kw.pop("solver", None), kw.pop("solver_options", None)),
         )
         if "rigid_flap" in kw:
             if "flap_mode" in kw:
                 raise InputError("give flap_mode or rigid_flap, not both", parameter="rigid_flap")
             kw["flap_mode"] = RigidFlapMode(frequency=kw.pop("rigid_flap"))
-        return attrs.evolve(settings, **kw) if kw else settings
+        # the new parts and the other settings in one evolve: the same settings as
+        # with_parts and then an evolve of the rest (carry_part has checked the parts)
+        changes.update(kw)
+        return attrs.evolve(settings, **changes) if changes else settings
 
     @property
     def rigid_flap(self) -> float | None:
