@@ -14,7 +14,9 @@ Rows:
   <= 0.5 s);
 * one Floquet evaluation of the same system with ``scipy.integrate.solve_ivp`` (DOP853,
   rtol 1e-8, atol 1e-10, the k = 2 system at mu = 0.3, 12 states): the sweep's cost in
-  these evaluations (target <= 15);
+  these evaluations (target <= 15), as the ratio of the two best-of-N rows and as the
+  median over adjacent pairs (each sweep beside the best of 5 evaluations just after it:
+  the VM's speed drifts between rows measured seconds apart);
 * the memory a sweep's result keeps per point (tracemalloc after a ``gc.collect``: the
   slope between an 11- and a 31-point result; target < 0.5 MiB), and with ``--big`` the
   peak of a 201-point sweep (target < 400 MiB);
@@ -350,6 +352,18 @@ def main() -> None:
     rows["solve_ivp DOP853 Floquet evaluation, k = 2, mu = 0.3 [ms CPU]"] = 1e3 * t_ivp
     key = "sweep cost in solve_ivp evaluations"
     rows[key] = rows["21-point sweep, k = 0, 1, 2, API [s CPU]"] / t_ivp
+    targets[key] = ("<=", 15.0)
+    # the same ratio from adjacent pairs: each sweep beside the best of 5 evaluations just
+    # after it, so that the VM's drift in speed (~25 % within minutes here) between the two
+    # best-of-N rows above does not enter the ratio
+    pairs = []
+    for _ in range(args.repeat):
+        t = time.process_time()
+        sweep()
+        t_sweep = time.process_time() - t
+        pairs.append(t_sweep / cpu_best(ivp, 5))
+    key = "sweep cost in solve_ivp evaluations, median of adjacent pairs"
+    rows[key] = float(np.median(pairs))
     targets[key] = ("<=", 15.0)
 
     # memory kept per point by a sweep's result: the slope between a 11- and a 31-point
