@@ -245,10 +245,63 @@ def _part(
     if not isinstance(given, dict):
         raise _fail(path, f"got {_show(given)}; expected a table of options", source)
     opts = _read(path, given, keys_of_class(cls), source, defaults=False)
+    reg = get_registry(group)
+    key = _part_key(group, cls, opts)
     try:
-        return get_registry(group).resolve(cls, **opts)
+        known = _PARTS.get(key) if key is not None else None
+        if known is not None:
+            return reg.check_instance(known)  # what resolve checks of a built part
+        part = reg.resolve(cls, **opts)
     except _BUILD_ERRORS as exc:
         raise _fail(_locate(path, exc, opts), str(exc), source) from None
+    if key is not None and _hashable(part):
+        if len(_PARTS) >= _MAX_PARTS:
+            _PARTS.clear()
+        _PARTS[key] = part
+    return part
+
+
+#: The parts :func:`_part` built, by (group, class, options), shared by the case files
+#: that give the same options (as their blade is, :func:`_cached_blade`): the points of a
+#: sweep then share one aerodynamics, solver, inflow ... and what is kept per instance --
+#: the aerodynamics' probes (``rotorlab.aero.base.ProbeCache``: 1.6 ms a point when each
+#: point built its own).  Only instances of frozen attrs classes, which cannot change.
+_PARTS: dict[tuple, Any] = {}
+_MAX_PARTS = 64
+
+
+def _part_key(group: str, cls: type, opts: dict[str, Any]) -> tuple | None:
+    """The key of a part in :data:`_PARTS` (None: not shared -- a class that is not a
+    frozen attrs class itself, an option value that is not a number, string or list)."""
+    props = cls.__dict__.get("__attrs_props__")
+    if props is None or not getattr(props, "is_frozen", False):
+        return None
+    try:
+        return (group, cls, tuple((k, _typed(v)) for k, v in sorted(opts.items())))
+    except TypeError:
+        return None
+
+
+def _typed(value: Any) -> Any:
+    """An option value as a key: with its type (1, 1.0 and True are equal keys otherwise)
+    and a float by its repr (-0.0 and 0.0 too)."""
+    kind = type(value)
+    if kind is float:
+        return (kind, repr(value))
+    if kind in (str, int, bool) or value is None:
+        return (kind, value)
+    if kind is list or kind is tuple:
+        return (kind, tuple(_typed(v) for v in value))
+    raise TypeError(kind)
+
+
+def _hashable(part: Any) -> bool:
+    """Whether ``part`` hashes (a frozen attrs instance whose fields are all immutable)."""
+    try:
+        hash(part)
+    except TypeError:
+        return False
+    return True
 
 
 # --------------------------------------------------------------------------------------

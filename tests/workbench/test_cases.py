@@ -246,3 +246,56 @@ def test_case_data_is_copied_as_deepcopy_copies_it():
     assert type(got["n"]) is np.float64
     got["c"].append(9.0)
     assert shared == [1.0, 2.0]
+
+
+def test_case_files_share_their_immutable_parts_and_check_them_again(monkeypatch):
+    """Two case files with the same part options share the part instance (as they share
+    their blade), so what is kept per instance -- the aerodynamics' probes -- is computed
+    once for the points of a sweep; other options give another part; a shared part's
+    class is checked again each time (one that no longer meets its contract is refused
+    with the error a new one gets); a mutable part is never shared."""
+    from rotorlab.cases import _reading
+    from rotorlab.inflow.base import InflowModel
+    from rotorlab.registry import get_registry
+
+    data = cases.load("soft-inplane").data
+    a = cases.parse(cases.with_values(data, {"mu": 0.1}))
+    b = cases.parse(cases.with_values(data, {"mu": 0.2}))
+    c = cases.parse(cases.with_values(data, {"cd0": 0.02, "trim.inflow": "glauert"}))
+    assert a.case.aerodynamics is b.case.aerodynamics
+    assert a.settings.trim.inflow is b.settings.trim.inflow
+    assert a.settings.solver is b.settings.solver
+    assert c.case.aerodynamics is not a.case.aerodynamics and c.case.aerodynamics.cd0 == 0.02
+
+    def inflow_class(decorate, name):  # an inflow plugin with one option, k_x
+        body = {
+            "__annotations__": {"k_x": float},
+            "name": name,
+            "k_x": 0.5,
+            "coefficients": lambda self, mu, lambda_0: (self.k_x, 0.0),
+        }
+        return decorate(type(name, (InflowModel,), body))
+
+    Frozen = inflow_class(attrs.frozen, "shared-frozen")
+    Mutable = inflow_class(attrs.define, "shared-mutable")
+
+    reg = get_registry("rotorlab.inflow")
+    reg.register("shared-frozen", Frozen)
+    reg.register("shared-mutable", Mutable)
+    try:
+        for name, shared in (("shared-frozen", True), ("shared-mutable", False)):
+            changed = {"trim.inflow": name, "trim.inflow_options.k_x": 0.7}
+            one, two = (cases.parse(cases.with_values(data, changed)) for _ in range(2))
+            assert (one.settings.trim.inflow is two.settings.trim.inflow) is shared, name
+            assert two.settings.trim.inflow.k_x == 0.7
+        broken = cases.with_values(data, {**changed, "trim.inflow": "shared-frozen"})
+        monkeypatch.setattr(Frozen, "name", InflowModel.name)  # the placeholder again
+        with pytest.raises(cases.CaseFileError, match="does not set 'name'") as shared_error:
+            cases.parse(broken)
+        monkeypatch.setattr(_reading, "_PARTS", {})  # the part built anew
+        with pytest.raises(cases.CaseFileError) as new_error:
+            cases.parse(broken)
+        assert str(shared_error.value) == str(new_error.value)
+    finally:
+        reg.unregister("shared-frozen")
+        reg.unregister("shared-mutable")
