@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import copy
 import difflib
+import functools
 import math
 import re
 from typing import Any
@@ -372,7 +373,9 @@ def _option_value(path: str, v: Any) -> Any:
 _BARE = re.compile(r"[A-Za-z0-9_-]+")
 
 
+@functools.lru_cache(maxsize=4096)
 def _toml_key(k: str) -> str:
+    # speed: a parsed case file writes ~100 key paths (a few dozen distinct keys)
     return k if _BARE.fullmatch(k) else _toml_str(k)
 
 
