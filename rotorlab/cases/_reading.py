@@ -16,6 +16,7 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
+import attr
 import attrs
 
 from rotorlab.cases._named import available, named_text
@@ -273,13 +274,27 @@ _MAX_PARTS = 64
 def _part_key(group: str, cls: type, opts: dict[str, Any]) -> tuple | None:
     """The key of a part in :data:`_PARTS` (None: not shared -- a class that is not a
     frozen attrs class itself, an option value that is not a number, string or list)."""
-    props = cls.__dict__.get("__attrs_props__")
-    if props is None or not getattr(props, "is_frozen", False):
+    if not _frozen_attrs_class(cls):
         return None
     try:
         return (group, cls, tuple((k, _typed(v)) for k, v in sorted(opts.items())))
     except TypeError:
         return None
+
+
+def _frozen_attrs_class(cls: type) -> bool:
+    """Whether ``cls`` itself (not only a base) is decorated by attrs as frozen, on every
+    attrs the project allows (``attrs>=23.1``): attrs >= 25.4 records it in the class's
+    ``__attrs_props__``; before, a frozen class has attrs' frozen ``__setattr__`` of its
+    own (the test attrs itself makes of a base class, ``attr._make._has_frozen_base_class``)."""
+    own = cls.__dict__
+    if "__attrs_attrs__" not in own:
+        return False
+    props = own.get("__attrs_props__")
+    if props is not None:
+        return bool(getattr(props, "is_frozen", False))
+    frozen = getattr(attr._make, "_frozen_setattrs", None)
+    return frozen is not None and own.get("__setattr__") is frozen
 
 
 def _typed(value: Any) -> Any:

@@ -274,7 +274,8 @@ def test_case_files_share_their_immutable_parts_and_check_them_again(monkeypatch
             "k_x": 0.5,
             "coefficients": lambda self, mu, lambda_0: (self.k_x, 0.0),
         }
-        return decorate(type(name, (InflowModel,), body))
+        # the class named as an identifier (attrs < 25 makes a helper class from the name)
+        return decorate(type(name.title().replace("-", ""), (InflowModel,), body))
 
     Frozen = inflow_class(attrs.frozen, "shared-frozen")
     Mutable = inflow_class(attrs.define, "shared-mutable")
