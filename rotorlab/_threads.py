@@ -10,8 +10,8 @@ a BLAS thread limit (threadpoolctl), by default 1: :func:`rotorlab.trim.trim`, t
 :class:`~rotorlab.analysis.Analysis` doors (``run``, ``sweep``, ``match``),
 :func:`~rotorlab.analysis.quasilinearize`, :func:`~rotorlab.models.get_model`,
 :func:`~rotorlab.models.floquet_stability`, every periodic solver's hooks (a plugin's
-too), and, for the whole process, the ``rotorlab`` command and the sweep workers
-(:func:`limit_process`).
+too), and, for the whole process, the ``rotorlab`` command (its BLAS libraries load with
+the limit: :func:`limit_before_import`) and the sweep workers (:func:`limit_process`).
 
 Large dense problems are the exception: the eigen-decomposition or LU factorisation of a
 harmonic-balance matrix of ``(2 H + 1) n`` >= :data:`SMALL_MATRIX` unknowns does profit
@@ -39,9 +39,12 @@ from typing import Any, TypeVar
 from rotorlab.errors import InputError
 
 __all__ = [
+    "BLAS_VARIABLES",
     "ENV_VAR",
     "SMALL_MATRIX",
+    "available_cpus",
     "blas_thread_limit",
+    "limit_before_import",
     "limit_process",
     "limited_blas",
     "with_limited_blas",
@@ -97,6 +100,7 @@ def _get_controller() -> Any:
         else:
             count = len(sys.modules)
             _controller = (ThreadpoolController(), count)
+    # (a controller of no library is falsy: False means no threadpoolctl)
     return _controller[0] if _controller else False
 
 
@@ -104,6 +108,44 @@ def _blas_threads(controller: Any) -> int:
     """The largest thread count of the BLAS libraries loaded now."""
     counts = [lib.num_threads for lib in controller.lib_controllers if lib.user_api == "blas"]
     return max(counts, default=1)
+
+
+def available_cpus() -> int:
+    """The CPUs this process may run on (its affinity mask where the platform has one)."""
+    try:
+        return max(len(os.sched_getaffinity(0)), 1)
+    except (AttributeError, OSError):  # pragma: no cover - macOS, Windows
+        return max(os.cpu_count() or 1, 1)
+
+
+#: The variables from which the BLAS libraries read their thread count when they load.
+BLAS_VARIABLES = ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS")
+
+
+def limit_before_import() -> None:
+    """Have the BLAS libraries of this process load with the limit of :func:`limit_process`
+    (for a program rotorlab owns, before it imports numpy: the ``rotorlab`` command).
+
+    Each variable of :data:`BLAS_VARIABLES` the user did not set is set to the limit.
+    OpenBLAS then starts no thread pool as numpy and scipy load (each pool thread spins
+    ~0.1 s of CPU before it sleeps), and a library loaded at any moment has the limit.
+    The thread count the process would have had -- what large dense problems get back
+    (:func:`limited_blas`) -- is recorded as the user's variable, or else the CPUs
+    available (OpenBLAS's default).  An invalid ``ROTORLAB_BLAS_THREADS`` is left to
+    :func:`limit_process`, which raises the error where the command reports it.
+    Measured (issue 15, session 6, 6 alternating pairs on the idle 2-core machine, nothing
+    set by the user): the README's main job 2.00 -> 1.66 s of CPU, 1.21 -> 1.13 s wall."""
+    try:
+        n = blas_thread_limit()
+    except InputError:
+        return
+    if n is None:
+        return
+    given = [os.environ.get(var, "").strip() for var in BLAS_VARIABLES]
+    counts = [int(v) for v in given if v.isdigit() and int(v) > 0]
+    _process.setdefault("original", counts[0] if counts else available_cpus())
+    for var in BLAS_VARIABLES:
+        os.environ.setdefault(var, str(n))
 
 
 def limit_process() -> int | None:
@@ -117,9 +159,14 @@ def limit_process() -> int | None:
     if _process.get("limit") == n and _process.get("modules") == len(sys.modules):
         return n
     controller = _get_controller()  # made anew if modules (maybe a BLAS) were imported
-    if not controller:
+    if controller is False:  # no threadpoolctl
         return None
-    _process.setdefault("original", _blas_threads(controller))
+    # with no BLAS library loaded yet (the command limits its process before numpy is
+    # imported) the limit is recorded all the same: limited_blas applies it to the
+    # libraries loaded since (else numpy's OpenBLAS kept its default threads for the
+    # whole command, and a sweep's forked workers restarted its thread pool: issue 15)
+    if any(lib.user_api == "blas" for lib in controller.lib_controllers):
+        _process.setdefault("original", _blas_threads(controller))
     for lib in controller.lib_controllers:
         # only where the count differs: a forked worker inherits the sweep's limit, and
         # setting it again makes OpenBLAS start the thread pool its fork handler shut down,
@@ -142,8 +189,8 @@ def limited_blas(size: int | None = None) -> Iterator[None]:
         limited block or a limited process).
     """
     outer = getattr(_state, "limit", None)  # set by an enclosing block of this thread
-    if outer is None and "limit" in _process:
-        limit_process()  # again if a library was loaded since
+    if "limit" in _process:
+        limit_process()  # again if a library was loaded since (also inside a block)
     current = outer if outer is not None else _process.get("limit")
     small = size is None or size < SMALL_MATRIX
     want = blas_thread_limit() if small else _UNLIMITED

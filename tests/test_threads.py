@@ -258,3 +258,74 @@ def test_a_forked_worker_starts_no_blas_thread_pool(monkeypatch, two_blas_thread
     for status, os_threads, py_threads in answers:
         assert status == "ok"
         assert os_threads == py_threads, (os_threads, py_threads)
+
+
+_COMMAND_THREADS = """
+import os, sys
+for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "ROTORLAB_BLAS_THREADS"):
+    os.environ.pop(var, None)
+from rotorlab.cli.main import main
+assert "numpy" not in sys.modules  # the sub-command imports it, after the limit is set
+sys.argv = ["rotorlab", "modes"]
+status = main()  # the process is the command (as the console script calls it)
+from threadpoolctl import threadpool_info
+print(status, sorted(d["num_threads"] for d in threadpool_info() if d["user_api"] == "blas"))
+"""
+
+
+def test_the_command_limits_the_blas_libraries_its_sub_command_loads():
+    """The ``rotorlab`` command limits its whole process before its sub-command imports
+    numpy and scipy (``limit_process``, recorded with no BLAS library loaded yet).  It used
+    to enter a block limit at that moment, which threadpoolctl applied to no library: with
+    nothing set by the user, numpy's OpenBLAS ran the whole command with its default
+    threads, and a sweep's forked workers restarted its thread pool (issue 15, session 6:
+    the main job 2.00 -> 1.66 s of CPU, the 2-worker 21-point sweep 0.36 -> 0.295 s).  A
+    fresh process, as the command runs; on a machine where OpenBLAS starts with one
+    thread anyway the check cannot fail."""
+    import os
+    import subprocess
+    import sys
+
+    proc = subprocess.run(
+        [sys.executable, "-c", _COMMAND_THREADS],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={k: v for k, v in os.environ.items() if not k.endswith("NUM_THREADS")},
+    )
+    status, counts = proc.stdout.strip().splitlines()[-1].split(" ", 1)
+    assert status == "0", proc.stdout + proc.stderr
+    assert counts == "[1, 1]", f"BLAS threads after the command: {counts}"
+
+
+def test_limit_before_import_sets_only_what_the_user_did_not(monkeypatch):
+    """``limit_before_import`` (the command, before numpy loads): each BLAS variable the
+    user did not set gets the limit; the thread count large problems get back is the
+    user's variable, else the CPUs available; no limit asked (``ROTORLAB_BLAS_THREADS=0``)
+    or an invalid one (reported later by ``limit_process``) sets nothing."""
+    import os
+
+    from rotorlab import _threads as threads
+
+    def run(**env: str) -> tuple[dict[str, str | None], object]:
+        for var in (*threads.BLAS_VARIABLES, threads.ENV_VAR):
+            monkeypatch.delenv(var, raising=False)
+        for var, value in env.items():
+            monkeypatch.setenv(var, value)
+        monkeypatch.setattr(threads, "_process", {})
+        threads.limit_before_import()
+        return {v: os.environ.get(v) for v in threads.BLAS_VARIABLES}, threads._process.get(
+            "original"
+        )
+
+    got, original = run()
+    assert got == dict.fromkeys(threads.BLAS_VARIABLES, "1")
+    assert original == threads.available_cpus()
+    got, original = run(OMP_NUM_THREADS="3", ROTORLAB_BLAS_THREADS="2")
+    assert got == {"OPENBLAS_NUM_THREADS": "2", "MKL_NUM_THREADS": "2", "OMP_NUM_THREADS": "3"}
+    assert original == 3
+    for value in ("0", "none", "two"):
+        got, original = run(ROTORLAB_BLAS_THREADS=value)
+        assert got == dict.fromkeys(threads.BLAS_VARIABLES) and original is None, value
+    with pytest.raises(InputError, match="ROTORLAB_BLAS_THREADS"):
+        threads.limit_process()  # the invalid value's error, where the command reports it

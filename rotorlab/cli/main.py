@@ -20,7 +20,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from rotorlab import __version__
-from rotorlab._threads import limited_blas
+from rotorlab._threads import limit_before_import, limit_process, limited_blas
 from rotorlab.errors import RotorlabError, RotorlabWarning
 
 #: sub-command name -> module implementing it
@@ -127,6 +127,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``rotorlab`` command (``argv``: its arguments; None: this process is the
     command, ``sys.argv``); returns the exit status."""
     if argv is None:
+        # the process is the command: its BLAS libraries load with one thread (numpy is
+        # imported as the parser is built, after this)
+        limit_before_import()
         try:
             status = _main(sys.argv[1:], console=True)
         except KeyboardInterrupt:
@@ -166,6 +169,11 @@ def _main(argv: list[str], console: bool = False) -> int:
             # note line on stderr
             warnings.simplefilter("always", RotorlabWarning)
             warnings.showwarning = _note(args.command)
+            if console:
+                # the process is the command: one BLAS thread for all of it, also for the
+                # libraries (numpy's, scipy's OpenBLAS) its sub-command imports later --
+                # a block limit entered before they load would leave them unlimited
+                limit_process()
             with limited_blas():  # every sub-command: one BLAS thread (rotorlab._threads)
                 status = int(args._run(args) or 0)
             sys.stdout.flush()  # a closed pipe shows here, inside the handler below

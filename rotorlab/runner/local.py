@@ -36,7 +36,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
-from rotorlab._threads import limit_process
+from rotorlab._threads import available_cpus, limit_process
 from rotorlab.errors import RotorlabError
 from rotorlab.runner.points import _warm, compute_point
 
@@ -73,14 +73,6 @@ def _mp_context() -> Any:
         ctx.set_forkserver_preload(_PRELOAD)
         return ctx
     return mp.get_context("spawn")  # pragma: no cover - platforms without fork
-
-
-def available_cpus() -> int:
-    """The CPUs this process may run on (its affinity mask where the platform has one)."""
-    try:
-        return max(len(os.sched_getaffinity(0)), 1)
-    except (AttributeError, OSError):  # pragma: no cover - macOS, Windows
-        return max(os.cpu_count() or 1, 1)
 
 
 #: ``prctl`` option: the signal a process gets when its parent dies (linux/prctl.h)
