@@ -54,8 +54,12 @@ pytestmark = pytest.mark.skipif(
 
 EXAMPLES = int(os.environ.get("ROTORLAB_FAULT_EXAMPLES", "4"))
 #: long enough that every moment below falls inside the sweep: without pandas in the
-#: sweep's process (issue 15) 6 points ended within 0.2 s of the workers' start
-MUS = [0.0, 0.04, 0.08, 0.12, 0.16, 0.2, 0.24, 0.28, 0.32, 0.36, 0.4]
+#: sweep's process (issue 15) 6 points ended within 0.2 s of the workers' start; with the
+#: cheaper points of session 6 (a point ~11-16 ms, the command's BLAS limited from its
+#: start) 11 points ended ~0.1 s after it, and a SIGKILL sent at (0 points, 0.1 s) found
+#: the command exiting with status 0 (fresh-clone CI of 0186ab5).  41 points: the latest
+#: moment, (2 points, 0.1 s), leaves ~25 points (~0.2 s) to compute on the fastest machine
+MUS = [round(0.01 * i, 2) for i in range(41)]
 GRID = {"mu": MUS}
 KILLS: Counter = Counter()
 EXE = shutil.which("rotorlab")
