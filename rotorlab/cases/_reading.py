@@ -284,7 +284,7 @@ def _part_key(group: str, cls: type, opts: dict[str, Any]) -> tuple | None:
 
 def _frozen_attrs_class(cls: type) -> bool:
     """Whether ``cls`` itself (not only a base) is decorated by attrs as frozen, on every
-    attrs the project allows (``attrs>=23.1``): attrs >= 25.4 records it in the class's
+    attrs the project allows (``attrs>=24.1``): attrs >= 25.4 records it in the class's
     ``__attrs_props__``; before, a frozen class has attrs' frozen ``__setattr__`` of its
     own (the test attrs itself makes of a base class, ``attr._make._has_frozen_base_class``)."""
     own = cls.__dict__
